@@ -1,0 +1,22 @@
+#pragma once
+// glTF 2.0 skin animations, through tinygltf (the only file that includes it is gltf.cpp).
+#include <string>
+
+#include "core/error.h"
+#include "core/motion.h"
+
+namespace motex {
+
+struct GltfImportOptions {
+    double fps = 30.0;     // the animation is sampled at this rate
+    int animation = 0;     // which animation
+    int skin = 0;          // which skin's joints form the skeleton
+};
+
+Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& options = {});
+
+// Writes .gltf (+ a .bin beside it) or .glb, chosen by the extension: one node per joint,
+// a skin, a skinned bone mesh, one animation. Converted to metres and Y up. Atomic.
+Status save_gltf(const Motion& motion, const std::string& path);
+
+}  // namespace motex

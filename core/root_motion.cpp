@@ -1,0 +1,1 @@
+#include "core/root_motion.h"

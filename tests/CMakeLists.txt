@@ -1,0 +1,44 @@
+find_package(Catch2 2 REQUIRED)
+
+set(MOTEX_TEST_DEFINITIONS
+  MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}"
+  MOTEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MOTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOTEX_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  MOTEX_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator"
+  MOTEX_CLI_PATH="$<TARGET_FILE:motex-cli>")
+
+# One Catch2 main and the shared helpers, compiled once for every test executable.
+add_library(motex_catch_main OBJECT catch_main.cpp support.cpp)
+target_link_libraries(motex_catch_main PUBLIC Catch2::Catch2 PRIVATE motex_warnings)
+target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
+
+# tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
+file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source ${MOTEX_CORE_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source} $<TARGET_OBJECTS:motex_catch_main>)
+  target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS})
+  add_dependencies(${name} motex-cli)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+endforeach()
+
+# tests/app/test_*.cpp: the renderer and the app, under Xvfb where there is no display.
+if(MOTEX_BUILD_APP)
+  file(GLOB MOTEX_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp)
+  foreach(source ${MOTEX_APP_TESTS})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source} $<TARGET_OBJECTS:motex_catch_main>)
+    target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
+    target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS} MOTEX_APP_PATH="$<TARGET_FILE:motex>")
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    add_dependencies(${name} motex)
+    add_test(NAME ${name} COMMAND ${name})
+  endforeach()
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -9,6 +9,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Several build trees (normal, sanitizer) compile the same sources: ccache shares the work.
+find_program(MOTEX_CCACHE ccache)
+if(MOTEX_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOTEX_CCACHE})
+endif()
+
 option(MOTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MOTEX_WERROR "Treat warnings as errors in motex's own targets" ON)
 option(MOTEX_BUILD_APP "Build the GUI app and the renderer" ON)
@@ -24,7 +30,10 @@ if(MOTEX_WERROR)
   target_compile_options(motex_warnings INTERFACE -Werror)
 endif()
 if(MOTEX_SANITIZE)
-  target_compile_options(motex_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC's flow analysis reports false maybe-uninitialized warnings in instrumented code
+  # (std::regex inside catch.hpp), so that one warning is off in the sanitizer build.
+  target_compile_options(motex_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined -Wno-maybe-uninitialized)
   target_link_options(motex_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/fk.h"
+#include "core/root_motion.h"
 
 namespace motex {
 
@@ -67,19 +68,49 @@ struct UnitCandidate {
     double typical_height;  // a 1.7 m person in this unit
 };
 
-}  // namespace
-
-LengthUnit detect_unit(const Skeleton& skeleton, UpAxis up) {
-    const std::vector<Vec3> rest = rest_positions(skeleton);
-    if (rest.empty()) return {};
-    const int axis = up == UpAxis::Y ? 1 : 2;
-    double lo = rest[0][axis], hi = rest[0][axis];
-    for (const Vec3& p : rest) {
-        lo = std::min(lo, p[axis]);
-        hi = std::max(hi, p[axis]);
+Vec3 extent_of(const std::vector<Vec3>& points) {
+    if (points.empty()) return Vec3(0.0);
+    Vec3 lo = points[0], hi = points[0];
+    for (const Vec3& p : points) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
     }
-    const double height = hi - lo;
-    if (!(height > 0.0)) return {};
+    return hi - lo;
+}
+
+// The joints of the character's body: the travelling joint and everything below it (a
+// static root left at the origin, as in the Bandai files, is not part of the body).
+std::vector<int> body_joints(const Motion& motion) {
+    const int mover = root_motion_joint(motion);
+    std::vector<bool> in_body(motion.skeleton.joints.size(), false);
+    std::vector<int> out;
+    for (int j = 0; j < motion.skeleton.joint_count(); ++j) {
+        const int parent = motion.skeleton.joints[j].parent;
+        in_body[j] = j == mover || (parent >= 0 && in_body[parent]);
+        if (in_body[j]) out.push_back(j);
+    }
+    return out;
+}
+
+// The largest extent of one pose's body over up to 16 frames spread over the clip.
+Vec3 posed_extent(const Motion& motion) {
+    const int frames = motion.frame_count();
+    const int samples = std::min(frames, 16);
+    const std::vector<int> body = body_joints(motion);
+    std::vector<JointTransform> world(motion.skeleton.joints.size());
+    std::vector<Vec3> points(body.size());
+    Vec3 extent(0.0);
+    for (int i = 0; i < samples; ++i) {
+        const int t = samples > 1 ? static_cast<int>((static_cast<long long>(i) * (frames - 1)) / (samples - 1)) : 0;
+        world_transforms(motion.skeleton, frame_span(motion.frames, t), world);
+        for (size_t k = 0; k < body.size(); ++k) points[k] = world[body[k]].position;
+        extent = glm::max(extent, extent_of(points));
+    }
+    return extent;
+}
+
+LengthUnit unit_for_height(double height) {
+    if (!(height > 0.0) || !std::isfinite(height)) return {};
     const UnitCandidate candidates[] = {
         {LengthUnit::metres(), 1.7},
         {LengthUnit::centimetres(), 170.0},
@@ -95,16 +126,24 @@ LengthUnit detect_unit(const Skeleton& skeleton, UpAxis up) {
     return unit;
 }
 
-UpAxis detect_up_axis(const Skeleton& skeleton) {
-    const std::vector<Vec3> rest = rest_positions(skeleton);
-    if (rest.empty()) return UpAxis::Y;
-    Vec3 lo = rest[0], hi = rest[0];
-    for (const Vec3& p : rest) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    const Vec3 extent = hi - lo;
-    return extent.z > 1.5 * extent.y ? UpAxis::Z : UpAxis::Y;
+UpAxis up_axis_for_extent(const Vec3& extent) { return extent.z > 1.5 * extent.y ? UpAxis::Z : UpAxis::Y; }
+
+}  // namespace
+
+LengthUnit detect_unit(const Skeleton& skeleton, UpAxis up) {
+    return unit_for_height(extent_of(rest_positions(skeleton))[up == UpAxis::Y ? 1 : 2]);
+}
+
+LengthUnit detect_unit(const Motion& motion) {
+    if (motion.frame_count() == 0) return detect_unit(motion.skeleton, motion.up_axis);
+    return unit_for_height(posed_extent(motion)[motion.up_axis == UpAxis::Y ? 1 : 2]);
+}
+
+UpAxis detect_up_axis(const Skeleton& skeleton) { return up_axis_for_extent(extent_of(rest_positions(skeleton))); }
+
+UpAxis detect_up_axis(const Motion& motion) {
+    if (motion.frame_count() == 0) return detect_up_axis(motion.skeleton);
+    return up_axis_for_extent(posed_extent(motion));
 }
 
 }  // namespace motex

@@ -64,8 +64,14 @@ struct Motion {
 // Guesses the unit from the rest-pose height of a standing skeleton, picking among
 // metres, centimetres, inches and CMU ASF units the one whose height is most human.
 LengthUnit detect_unit(const Skeleton& skeleton, UpAxis up);
+// The same from the posed character (the tallest of up to 16 frames), which is right also
+// where the rest pose is not a standing pose (Bandai's bones all point along X at rest).
+// Falls back to the rest pose when the motion has no frames.
+LengthUnit detect_unit(const Motion& motion);
 
 // Y-up unless the rest pose clearly extends along Z.
 UpAxis detect_up_axis(const Skeleton& skeleton);
+// The same from the posed character (frames spread over the clip).
+UpAxis detect_up_axis(const Motion& motion);
 
 }  // namespace motex

@@ -23,6 +23,7 @@ enum RootDeltaColumn : int {
 };
 
 struct RootDeltas {
+    int joint = 0;  // the joint whose trajectory this is (see root_motion_joint)
     // frames x kRootDeltaColumns. Row t's speeds and yaw rate step from frame t-1 to t;
     // row 0 repeats row 1 so every row is a valid sample (row 0 is not integrated).
     Eigen::Matrix<double, Eigen::Dynamic, kRootDeltaColumns, Eigen::RowMajor> values;
@@ -34,10 +35,15 @@ struct RootDeltas {
 // Heading (degrees) of a root rotation: the twist of `rotation` about the up axis.
 double heading_of(const Quat& rotation, UpAxis up);
 
-// The root joint's world trajectory as local deltas. The root must be joint 0.
+// The joint that carries the character's travel: joint 0, unless joint 0 and the chain
+// below it stand still and a descendant with position channels moves (the Bandai files
+// keep a static "joint_Root" on the ground above a moving "Hips").
+int root_motion_joint(const Motion& motion);
+
+// The world trajectory of root_motion_joint(motion) as local deltas.
 RootDeltas encode_root_motion(const Motion& motion);
 
-// Writes the root channels of `motion` (position and rotation columns of joint 0) from
+// Writes the channels of joint deltas.joint (its position and rotation columns) from
 // `deltas`, which must have motion.frame_count() rows. Decode(encode(m)) reproduces m's
 // root trajectory to rounding.
 void decode_root_motion(const RootDeltas& deltas, Motion& motion);

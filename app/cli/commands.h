@@ -1,0 +1,43 @@
+#pragma once
+// motex-cli's commands. Each registers its subcommand and options on the CLI11 app and
+// returns the function that runs it once the arguments are parsed.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+#include "core/io/motion_file.h"
+
+namespace motex::cli {
+
+// Exit codes shared by every command.
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 1;  // a file could not be read, parsed or written
+constexpr int kExitBadUsage = 2;  // the arguments make no sense
+
+// A registered subcommand and what runs it.
+struct Command {
+    CLI::App* subcommand = nullptr;
+    std::function<int()> run;
+};
+
+// Options every command that reads a motion takes.
+struct InputOptions {
+    std::string file;
+    std::string asf;
+    double fps = 0.0;
+
+    void add_to(CLI::App& command);
+    LoadOptions load_options() const { return {asf, fps}; }
+};
+
+// Prints "FILE:LINE:COL: error: ..." to stderr and returns kExitBadInput.
+int report(const Error& error);
+
+Command add_info_command(CLI::App& app);
+Command add_fk_command(CLI::App& app);
+Command add_convert_command(CLI::App& app);
+Command add_generate_walk_command(CLI::App& app);
+
+}  // namespace motex::cli

@@ -1,0 +1,80 @@
+#include "app/command_line.h"
+
+#include <charconv>
+
+namespace motex::app {
+
+namespace {
+
+constexpr int kMaxImageSide = 16384;
+
+bool parse_int(const std::string& text, int& out) {
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+    return ec == std::errc() && ptr == end;
+}
+
+bool parse_size(const std::string& text, int& width, int& height) {
+    const size_t x = text.find_first_of("xX");
+    if (x == std::string::npos) return false;
+    return parse_int(text.substr(0, x), width) && parse_int(text.substr(x + 1), height) && width > 0 && height > 0 &&
+           width <= kMaxImageSide && height <= kMaxImageSide;
+}
+
+Error flag_error(const std::string& message) { return make_error("motex", message); }
+
+}  // namespace
+
+std::string usage_text() {
+    return "usage: motex [FILE]\n"
+           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [FILE]\n"
+           "       motex --benchmark N [--size WxH] [--msaa N] [FILE]\n"
+           "FILE is a BVH, ASF/AMC or glTF motion; without it motex opens assets/walk.bvh.\n";
+}
+
+Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
+    AppOptions options;
+    for (size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& arg = arguments[i];
+        const bool has_value = i + 1 < arguments.size();
+        if (arg == "-h" || arg == "--help") {
+            options.help = true;
+        } else if (arg == "--screenshot") {
+            if (!has_value) return flag_error("expected a PNG path after --screenshot");
+            options.screenshot = arguments[++i];
+        } else if (arg == "--frame") {
+            if (!has_value || !parse_int(arguments[i + 1], options.frame) || options.frame < 0)
+                return flag_error("expected a frame number (0 or more) after --frame");
+            ++i;
+        } else if (arg == "--size") {
+            if (!has_value || !parse_size(arguments[i + 1], options.width, options.height))
+                return flag_error("expected WxH (each 1 to 16384) after --size, e.g. 1280x720");
+            ++i;
+        } else if (arg == "--msaa") {
+            if (!has_value || !parse_int(arguments[i + 1], options.msaa_samples) || options.msaa_samples < 1 ||
+                options.msaa_samples > 8)
+                return flag_error("expected a sample count (1 to 8) after --msaa");
+            ++i;
+        } else if (arg == "--benchmark") {
+            if (!has_value || !parse_int(arguments[i + 1], options.benchmark_frames) || options.benchmark_frames < 1 ||
+                options.benchmark_frames > 1000000)
+                return flag_error("expected a frame count (1 to 1000000) after --benchmark");
+            ++i;
+        } else if (arg.size() > 1 && arg[0] == '-') {
+            return flag_error("expected one of --screenshot, --frame, --size, --msaa, --benchmark, --help; got " + arg);
+        } else if (options.file.empty()) {
+            options.file = arg;
+        } else {
+            return flag_error("expected a single FILE, got a second one: " + arg);
+        }
+    }
+    if (options.screenshot && options.benchmark_frames > 0)
+        return flag_error("expected either --screenshot or --benchmark, not both");
+    return options;
+}
+
+std::string motion_path(const AppOptions& options) {
+    return options.file.empty() ? std::string(MOTEX_ASSET_DIR) + "/walk.bvh" : options.file;
+}
+
+}  // namespace motex::app

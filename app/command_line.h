@@ -1,0 +1,35 @@
+#pragma once
+// The app's command line:
+//   motex [FILE]                                        interactive window
+//   motex --screenshot OUT.png [--frame N] [--size WxH] [FILE]   one frame to a PNG, then exit
+//   motex --benchmark N [--size WxH] [FILE]              N frames offscreen, prints ms per frame
+// Headless modes also take --msaa N (1, 2, 4 or 8 samples; default 4).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace motex::app {
+
+struct AppOptions {
+    std::string file;                       // motion to open; empty = the default asset
+    std::optional<std::string> screenshot;  // PNG path: headless, one frame
+    int benchmark_frames = 0;               // > 0: headless benchmark of that many frames
+    int frame = 0;                          // frame shown by --screenshot (and the first of --benchmark)
+    int width = 1280;                       // --size, pixels; the window size when interactive
+    int height = 720;
+    int msaa_samples = 4;                   // --msaa, samples of the offscreen framebuffer
+    bool help = false;
+    bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }
+};
+
+// Parses argv[1..]. Errors say which flag or value was wrong ("expected WxH after --size ...").
+Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments);
+
+std::string usage_text();
+
+// FILE if given, else assets/walk.bvh under MOTEX_ASSET_DIR.
+std::string motion_path(const AppOptions& options);
+
+}  // namespace motex::app

@@ -1,0 +1,25 @@
+#include "app/layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace motex::app {
+
+namespace {
+constexpr float kTimelineHeight = 78.0f;  // logical units at ui scale 1: slider row, buttons, status
+}
+
+Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float ui_scale) {
+    Layout layout;
+    layout.width = display_width;
+    layout.height = display_height;
+    layout.timeline_height = std::min(kTimelineHeight * ui_scale, display_height * 0.5f);
+    const float strip_pixels = layout.timeline_height * framebuffer_scale;
+    layout.viewport.x = 0;
+    layout.viewport.y = int(std::lround(strip_pixels));
+    layout.viewport.width = int(std::lround(display_width * framebuffer_scale));
+    layout.viewport.height = std::max(0, int(std::lround(display_height * framebuffer_scale - strip_pixels)));
+    return layout;
+}
+
+}  // namespace motex::app

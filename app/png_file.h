@@ -1,0 +1,15 @@
+#pragma once
+// PNG output of rendered frames, written atomically (core/io/atomic_file.h).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace motex::app {
+
+// `rgba` holds width x height RGBA8 pixels, top row first. Fails when the sizes disagree,
+// encoding fails, or the file cannot be written (the old file, if any, is then untouched).
+Status write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height);
+
+}  // namespace motex::app

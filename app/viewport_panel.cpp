@@ -1,0 +1,57 @@
+#include "app/viewport_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace motex::app {
+
+void ViewportPanel::reset_camera(const Document& doc) {
+    const glm::vec3 root = doc.root_position(0);
+    // Aim at the middle of the clip's path so a walk stays in view the longest.
+    const glm::vec3 center(root.x + 0.5f * doc.travel.x, doc.figure_height * 0.5f, root.z + 0.5f * doc.travel.z);
+    m_camera.frame(center, doc.figure_height, doc.travel);
+}
+
+void ViewportPanel::handle_input(const ImGuiIO& io, const Document* doc, int frame) {
+    if (!io.WantCaptureMouse) {
+        if (io.MouseDown[0]) m_camera.orbit(-io.MouseDelta.x * 0.3f, io.MouseDelta.y * 0.3f);
+        if (io.MouseWheel != 0.0f) m_camera.zoom(io.MouseWheel);
+    }
+    if (!io.WantCaptureKeyboard && doc != nullptr && ImGui::IsKeyPressed('F', false)) {
+        reset_camera(*doc);
+        follow(*doc, frame);
+    }
+}
+
+void ViewportPanel::follow(const Document& doc, int frame) {
+    const glm::vec3 root = doc.root_position(frame);
+    m_camera.target = glm::vec3(root.x, doc.figure_height * 0.5f, root.z);
+}
+
+void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc, int frame) {
+    if (doc == nullptr) {
+        renderer.draw(layout.viewport, m_camera, {});
+        return;
+    }
+    const int t = std::clamp(frame, 0, doc->frame_count() - 1);
+    render::pose_from_transforms(doc->motion.skeleton, doc->poses.frame(t), doc->frame, m_pose);
+    const render::SceneCharacter character{&m_pose, m_style};
+    renderer.draw(layout.viewport, m_camera, {&character, 1});
+}
+
+void ViewportPanel::gui(const Layout& layout) {
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
+    const float margin = ImGui::GetFontSize() * 0.7f;
+    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowBgAlpha(0.35f);
+    if (ImGui::Begin("##viewport-help", nullptr, flags)) {
+        ImGui::TextDisabled("drag: orbit   wheel: zoom   F: frame");
+        ImGui::TextDisabled("space: play/pause   arrows: step");
+    }
+    ImGui::End();
+}
+
+}  // namespace motex::app

@@ -1,0 +1,62 @@
+#pragma once
+// The synthesis facade: one settings struct for all five methods (DESIGN.md "Methods"), so
+// the app can rebuild and re-run it on every change and the CLI can fill it from flags.
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/motion.h"
+#include "core/synth/method_output.h"
+
+namespace motex {
+
+enum class Method { Pixel, Patch, Tile, Pca, Joint };
+enum class Weighting { Physical, Correlation };
+
+const char* method_name(Method m);  // "pixel", ...
+bool parse_method(const std::string& name, Method& out);
+
+struct SynthesisSettings {
+    Method method = Method::Patch;
+    int frames = 1200;         // output length
+    std::uint64_t seed = 1;
+
+    // pixel and joint (paper Sec. 3.1, 4)
+    int neighborhood = 20;     // previous frames compared, Gaussian-weighted
+    Weighting weighting = Weighting::Correlation;
+    int top_k = 0;             // correlation weighting: only the k most correlated channels (0 = all)
+    int physical_radius = 2;   // physical weighting: channels within this many columns
+    double epsilon = 0.1;      // candidates within (1 + epsilon) of the best are drawn from
+    bool reference = false;    // pixel: brute-force scan (same output, for checking the fast path)
+
+    // patch, tile, pca joins (paper Sec. 3.2, 3.3)
+    int overlap = 20;          // frames of overlap searched and cut in
+    int min_jump = 60;         // a piece may not continue within this many frames of where A came from
+    int patch_frames = 120;    // length of each patch copied (patch method)
+    int blend = 4;             // frames blended around each joint's cut
+
+    // tile and pca (paper Sec. 3.3, 5)
+    std::vector<int> stride_order;          // tile: indices of strides to place (empty: random)
+    std::vector<double> pca_coefficients;   // pca: per component, in sigma (empty: random)
+    std::vector<std::vector<int>> boundaries;  // manual stride boundaries per clip (empty: automatic)
+
+    bool cleanup = false;      // lock planted feet with leg IK afterwards
+};
+
+struct SynthesisResult {
+    Motion motion;                 // the synthesized walk
+    MethodOutput output;           // texture, provenance, seams
+    std::map<std::string, double> timings_ms;
+};
+
+// Runs the chosen method on one or several clips of one skeleton. Fails (never throws) when
+// the clips differ in skeleton, are too short for the parameters, or have no strides where
+// the method needs them. `cancel`, when given and set, stops the run early (the app's live
+// preview cancels an outdated run); a cancelled run returns an error "cancelled".
+Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
+                                   const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace motex

@@ -1,0 +1,127 @@
+#include "render/render_target.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <utility>
+
+#include "render/gl_check.h"
+
+namespace motex::render {
+
+void begin_window_frame(int framebuffer_width, int framebuffer_height, const glm::vec3& clear_color) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, std::max(framebuffer_width, 1), std::max(framebuffer_height, 1));
+    glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void wait_for_gpu() { glFinish(); }
+
+Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int samples) {
+    GLint max_size = 0, max_samples = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (width < 1 || height < 1 || width > max_size || height > max_size)
+        return make_error("", "expected an image size between 1 and " + std::to_string(max_size) + " pixels, got " +
+                                  std::to_string(width) + "x" + std::to_string(height));
+    samples = std::clamp(samples, 1, std::max(max_samples, 1));
+
+    OffscreenTarget target;
+    target.m_width = width;
+    target.m_height = height;
+    glGenFramebuffers(1, &target.m_multisampled_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.m_multisampled_framebuffer);
+    glGenRenderbuffers(1, &target.m_color_renderbuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, target.m_color_renderbuffer);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_color_renderbuffer);
+    glGenRenderbuffers(1, &target.m_depth_renderbuffer);
+    glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer);
+    const GLenum multisampled_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+
+    glGenTextures(1, &target.m_resolved_texture);
+    glBindTexture(GL_TEXTURE_2D, target.m_resolved_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &target.m_resolved_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolved_framebuffer);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolved_texture, 0);
+    const GLenum resolved_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    if (multisampled_status != GL_FRAMEBUFFER_COMPLETE || resolved_status != GL_FRAMEBUFFER_COMPLETE)
+        return make_error("", "expected a complete offscreen framebuffer of " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " pixels; the driver refused it");
+    if (std::string errors = take_gl_errors("creating the offscreen framebuffer"); !errors.empty())
+        return make_error("", errors);
+    return target;
+}
+
+OffscreenTarget::~OffscreenTarget() { release(); }
+
+OffscreenTarget::OffscreenTarget(OffscreenTarget&& other) noexcept { *this = std::move(other); }
+
+OffscreenTarget& OffscreenTarget::operator=(OffscreenTarget&& other) noexcept {
+    if (this != &other) {
+        release();
+        m_width = std::exchange(other.m_width, 0);
+        m_height = std::exchange(other.m_height, 0);
+        m_multisampled_framebuffer = std::exchange(other.m_multisampled_framebuffer, 0);
+        m_color_renderbuffer = std::exchange(other.m_color_renderbuffer, 0);
+        m_depth_renderbuffer = std::exchange(other.m_depth_renderbuffer, 0);
+        m_resolved_framebuffer = std::exchange(other.m_resolved_framebuffer, 0);
+        m_resolved_texture = std::exchange(other.m_resolved_texture, 0);
+    }
+    return *this;
+}
+
+void OffscreenTarget::release() {
+    if (m_multisampled_framebuffer == 0) return;
+    const GLuint framebuffers[] = {m_multisampled_framebuffer, m_resolved_framebuffer};
+    glDeleteFramebuffers(2, framebuffers);
+    const GLuint renderbuffers[] = {m_color_renderbuffer, m_depth_renderbuffer};
+    glDeleteRenderbuffers(2, renderbuffers);
+    glDeleteTextures(1, &m_resolved_texture);
+    m_multisampled_framebuffer = 0;
+}
+
+void OffscreenTarget::begin_frame(const glm::vec3& clear_color) {
+    glBindFramebuffer(GL_FRAMEBUFFER, m_multisampled_framebuffer);
+    glViewport(0, 0, m_width, m_height);
+    glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void OffscreenTarget::resolve() {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_multisampled_framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolved_framebuffer);
+    glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+std::vector<std::uint8_t> OffscreenTarget::read_rgba8() {
+    resolve();
+    const size_t row_bytes = size_t(m_width) * 4;
+    std::vector<std::uint8_t> bottom_up(row_bytes * size_t(m_height));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolved_framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // GL's first row is the bottom one; images are stored top row first.
+    std::vector<std::uint8_t> pixels(bottom_up.size());
+    for (int y = 0; y < m_height; ++y)
+        std::memcpy(pixels.data() + size_t(y) * row_bytes, bottom_up.data() + size_t(m_height - 1 - y) * row_bytes, row_bytes);
+    // Blending leaves partial alpha where ImGui drew; the picture itself is opaque.
+    for (size_t i = 3; i < pixels.size(); i += 4) pixels[i] = 255;
+    return pixels;
+}
+
+}  // namespace motex::render

@@ -1,0 +1,54 @@
+#pragma once
+// Where a frame is drawn: the window's own framebuffer, or an offscreen multisampled
+// framebuffer that is resolved and read back as RGBA8 (screenshots, tests, benchmarks).
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/error.h"
+
+namespace motex::render {
+
+// Binds the window's framebuffer, sets the viewport to all of it and clears it.
+void begin_window_frame(int framebuffer_width, int framebuffer_height, const glm::vec3& clear_color);
+
+// Blocks until every GL command issued so far has finished (for timing frames).
+void wait_for_gpu();
+
+class OffscreenTarget {
+public:
+    // width x height pixels (at least 1, at most GL_MAX_RENDERBUFFER_SIZE), `samples` MSAA
+    // samples (clamped to GL_MAX_SAMPLES; 1 = none). Fails when the driver refuses the size.
+    static Result<OffscreenTarget> create(int width, int height, int samples);
+    ~OffscreenTarget();
+    OffscreenTarget(OffscreenTarget&& other) noexcept;
+    OffscreenTarget& operator=(OffscreenTarget&& other) noexcept;
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+
+    // Binds the multisampled framebuffer for drawing, viewport = all of it, and clears it.
+    void begin_frame(const glm::vec3& clear_color);
+    // Resolves the samples and returns width x height RGBA8 pixels, top row first, alpha 255.
+    std::vector<std::uint8_t> read_rgba8();
+    // The resolved colour as a texture (valid after read_rgba8 or resolve), e.g. for ImGui::Image.
+    unsigned int color_texture() const { return m_resolved_texture; }
+    void resolve();
+
+private:
+    OffscreenTarget() = default;
+    void release();
+
+    int m_width = 0;
+    int m_height = 0;
+    unsigned int m_multisampled_framebuffer = 0;
+    unsigned int m_color_renderbuffer = 0;
+    unsigned int m_depth_renderbuffer = 0;
+    unsigned int m_resolved_framebuffer = 0;
+    unsigned int m_resolved_texture = 0;
+};
+
+}  // namespace motex::render

@@ -1,0 +1,215 @@
+// The app's headless screenshot mode, end to end: motex renders one frame of its whole
+// window (3D view + ImGui) into a PNG, and we check what is in the picture.
+#include <stb_image.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "support.h"
+
+using namespace motex::test;
+
+namespace {
+
+// Runs the app with `arguments`, under a virtual X server when there is no display.
+CommandResult run_app(const std::string& arguments) {
+    const char* display = std::getenv("DISPLAY");
+    const std::string prefix =
+        (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " " : "";
+    return run_command(prefix + shell_quote(MOTEX_APP_PATH) + " " + arguments);
+}
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::unique_ptr<unsigned char, void (*)(void*)> pixels{nullptr, stbi_image_free};
+
+    const unsigned char* at(int x, int y) const { return pixels.get() + (size_t(y) * size_t(width) + size_t(x)) * 3; }
+};
+
+Image load_png(const std::string& path) {
+    Image image;
+    int channels = 0;
+    image.pixels.reset(stbi_load(path.c_str(), &image.width, &image.height, &channels, 3));
+    return image;
+}
+
+// The skeleton's bone orange under any of the renderer's lighting: clearly red over green
+// over blue. Nothing else on screen (greys, the steel-blue UI, the red/blue axis lines) is.
+bool is_bone_colour(const unsigned char* p) {
+    const int r = p[0], g = p[1], b = p[2];
+    return r >= 80 && r - b >= 60 && r >= g + 25 && g >= b + 20;
+}
+
+struct Region {
+    int x0, y0, x1, y1;  // pixels, [x0, x1) x [y0, y1), top row 0
+};
+
+struct ColourCount {
+    int bone = 0;
+    double centroid_x = 0.0;
+    double centroid_y = 0.0;
+    Region box{0, 0, 0, 0};  // bounding box of the bone pixels
+};
+
+ColourCount count_bone_pixels(const Image& image, const Region& region) {
+    ColourCount c;
+    for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x)
+            if (is_bone_colour(image.at(x, y))) {
+                if (c.bone == 0) c.box = {x, y, x + 1, y + 1};
+                c.box = {std::min(c.box.x0, x), std::min(c.box.y0, y), std::max(c.box.x1, x + 1), std::max(c.box.y1, y + 1)};
+                ++c.bone;
+                c.centroid_x += x;
+                c.centroid_y += y;
+            }
+    if (c.bone > 0) {
+        c.centroid_x /= c.bone;
+        c.centroid_y /= c.bone;
+    }
+    return c;
+}
+
+double mean_luma(const Image& image, const Region& region) {
+    double sum = 0.0;
+    for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x) {
+            const unsigned char* p = image.at(x, y);
+            sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+        }
+    return sum / (double(region.x1 - region.x0) * double(region.y1 - region.y0));
+}
+
+// The 3D view is everything above the timeline strip (78 px at scale 1).
+constexpr int kTimelineHeight = 78;
+
+}  // namespace
+
+TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view", "[app][screenshot]") {
+    const std::string dir = scratch_dir("app-screenshot-07_05");
+    const std::string png = dir + "/walk.png";
+    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 960x600 " +
+                                    shell_quote(mocap("cmu-bvh/motion-viewer/07_05.bvh")));
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("GL error") == std::string::npos);
+    CHECK(r.out.find("frame 200") != std::string::npos);
+
+    const Image image = load_png(png);
+    REQUIRE(image.pixels != nullptr);
+    CHECK(image.width == 960);
+    CHECK(image.height == 600);
+    // No temporary file left beside it (written atomically).
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) files += entry.is_regular_file() ? 1 : 0;
+    CHECK(files == 1);
+
+    const int view_bottom = image.height - kTimelineHeight;
+    // The figure: a good cluster of bone colour around the middle of the 3D view.
+    const Region middle{image.width * 3 / 10, view_bottom / 8, image.width * 7 / 10, view_bottom * 7 / 8};
+    const ColourCount figure = count_bone_pixels(image, middle);
+    CHECK(figure.bone > 1500);
+    CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.08));
+    CHECK(figure.centroid_y == Approx(view_bottom / 2.0).margin(view_bottom * 0.15));
+    // Nothing of it in the corners of the view or in the timeline strip.
+    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).bone == 0);
+    CHECK(count_bone_pixels(image, {image.width * 4 / 5, view_bottom * 4 / 5, image.width, view_bottom}).bone == 0);
+    CHECK(count_bone_pixels(image, {0, view_bottom, image.width, image.height}).bone == 0);
+
+    // A dark-grey, not black, backdrop at the top left, and not a blank picture: the lit figure is
+    // far brighter than the backdrop.
+    const double backdrop = mean_luma(image, {0, 0, 60, 60});
+    CHECK(backdrop > 25.0);
+    CHECK(backdrop < 90.0);
+    const unsigned char* corner = image.at(5, 5);
+    CHECK(std::abs(int(corner[0]) - int(corner[2])) < 16);  // neutral grey
+    double brightest = 0.0;
+    for (int y = middle.y0; y < middle.y1; y += 2)
+        for (int x = middle.x0; x < middle.x1; x += 2) brightest = std::max(brightest, double(image.at(x, y)[0]));
+    CHECK(brightest > backdrop + 120.0);
+}
+
+TEST_CASE("the camera follows the walker from the first frame to the last", "[app][screenshot]") {
+    const std::string dir = scratch_dir("app-screenshot-follow");
+    for (const char* frame : {"0", "517"}) {
+        const std::string png = dir + "/frame" + frame + ".png";
+        const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --size 640x480 --frame " + frame + " " +
+                                        shell_quote(mocap("cmu-bvh/motion-viewer/07_05.bvh")));
+        INFO("frame " << frame << ": " << r.out << r.err);
+        REQUIRE(r.exit_code == 0);
+        const Image image = load_png(png);
+        REQUIRE(image.pixels != nullptr);
+        const int view_bottom = image.height - kTimelineHeight;
+        const ColourCount figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
+        CHECK(figure.bone > 500);
+        CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.1));
+    }
+}
+
+TEST_CASE("a hand-made figure stands upright at the requested size, Y-up or Z-up", "[app][screenshot]") {
+    // The same 1.75 m figure, once Y-up and once with every offset and position turned Z-up.
+    const std::string file = GENERATE(as<std::string>{}, "app/tiny_figure.bvh", "app/tiny_figure_zup.bvh");
+    const std::string png = scratch_dir("app-screenshot-tiny") + "/tiny.png";
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --size 500x420 --frame 3 " + shell_quote(data(file)));
+    INFO(file << ": " << r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const Image image = load_png(png);
+    REQUIRE(image.pixels != nullptr);
+    CHECK(image.width == 500);
+    CHECK(image.height == 420);
+    const int view_bottom = image.height - kTimelineHeight;
+    const ColourCount figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
+    CHECK(figure.bone > 300);
+    CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.1));
+    // Standing, seen from the side, it is much taller than wide (lying on the ground it would not be),
+    // and framed to fill a good part of the view's height.
+    const int box_width = figure.box.x1 - figure.box.x0, box_height = figure.box.y1 - figure.box.y0;
+    CHECK(box_height > 1.5 * box_width);
+    CHECK(box_height > view_bottom / 3);
+    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).bone == 0);
+}
+
+TEST_CASE("bad input exits with a message and writes no picture", "[app][screenshot][invalid]") {
+    const std::string dir = scratch_dir("app-screenshot-invalid");
+    const std::string png = dir + "/never.png";
+
+    SECTION("a file that does not exist") {
+        const std::string missing = dir + "/no-such-walk.bvh";
+        const CommandResult r = run_app("--screenshot " + shell_quote(png) + " " + shell_quote(missing));
+        CHECK(r.exit_code == 1);
+        CHECK(r.err.find("no-such-walk.bvh") != std::string::npos);
+        CHECK(r.err.find("error") != std::string::npos);
+    }
+    SECTION("a BVH with a word where a number belongs names the line and column") {
+        const CommandResult r = run_app("--screenshot " + shell_quote(png) + " " + shell_quote(data("app/broken.bvh")));
+        CHECK(r.exit_code == 1);
+        CHECK(r.err.find("broken.bvh:14:") != std::string::npos);
+        CHECK(r.err.find("expected") != std::string::npos);
+    }
+    SECTION("a frame past the end of the clip") {
+        const CommandResult r =
+            run_app("--screenshot " + shell_quote(png) + " --frame 4 " + shell_quote(data("app/tiny_figure.bvh")));
+        CHECK(r.exit_code == 1);
+        CHECK(r.err.find("expected --frame between 0 and 3") != std::string::npos);
+    }
+    SECTION("a malformed --size is a usage error") {
+        const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --size 640by480 " +
+                                        shell_quote(data("app/tiny_figure.bvh")));
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("expected WxH") != std::string::npos);
+        CHECK(r.err.find("usage: motex") != std::string::npos);
+    }
+    SECTION("an unknown flag is a usage error") {
+        const CommandResult r = run_app("--screenshoot " + shell_quote(png));
+        CHECK(r.exit_code == 2);
+        CHECK(r.err.find("--screenshoot") != std::string::npos);
+    }
+    CHECK_FALSE(std::filesystem::exists(png));
+}

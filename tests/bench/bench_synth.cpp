@@ -1,0 +1,136 @@
+// Speed of the pixel and joint methods on CMU 07_05 (517 frames, 97 texture columns).
+// Prints: the headline run (pixel, correlation weighting, n = 20, 1200 frames), how time grows
+// with input length (the clip given 1, 2, 4, 8 times) and output length (1x..8x of 1200
+// frames), and the fast path against the brute-force reference on the same short run.
+//   bench_synth [repetitions]
+#include <algorithm>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/io/motion_file.h"
+#include "core/synth/joint.h"
+#include "core/synth/pixel.h"
+#include "core/synth/texture.h"
+
+using namespace motex;
+
+namespace {
+
+int g_repetitions = 3;
+
+double cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Best process CPU time (ms) of `repetitions` calls: on a shared 2-core machine wall time
+// mostly measures the other jobs. The methods are single-threaded, so CPU time is their time.
+double best_ms(const std::function<void()>& run, int repetitions = g_repetitions) {
+    double best = 1e300;
+    for (int i = 0; i < repetitions; ++i) {
+        const double start = cpu_ms();
+        run();
+        best = std::min(best, cpu_ms() - start);
+    }
+    return best;
+}
+
+MethodOutput pixel(const std::vector<Texture>& in, const PixelParams& p) {
+    Result<MethodOutput> out = synthesize_pixel(in, p);
+    if (!out.ok()) {
+        std::fprintf(stderr, "pixel failed: %s\n", out.error().to_string().c_str());
+        std::exit(1);
+    }
+    return std::move(*out);
+}
+
+PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool reference = false) {
+    PixelParams p;
+    p.weighting = weighting;
+    p.top_k = top_k;
+    p.frames = frames;
+    p.reference = reference;
+    p.seed = 1;
+    return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc > 1) g_repetitions = std::max(1, std::atoi(argv[1]));
+    Result<Motion> loaded = load_motion(std::string(MOTEX_MOCAP_DIR) + "/cmu-bvh/motion-viewer/07_05.bvh");
+    if (!loaded.ok()) {
+        std::fprintf(stderr, "%s\n", loaded.error().to_string().c_str());
+        return 1;
+    }
+    Motion walk = *loaded;
+    walk.frames = FrameImage(walk.frames.bottomRows(walk.frame_count() - 1));  // drop the T-pose
+    const Texture texture = make_texture(walk);
+    const std::vector<Texture> one{texture};
+    std::printf("input: CMU 07_05, %d frames x %d texture columns, %.0f fps; best of %d, CPU ms\n\n", texture.frame_count(),
+                texture.column_count(), texture.fps, g_repetitions);
+
+    std::printf("%-44s %10s\n", "pixel, n=20, 1200 output frames", "ms");
+    struct Variant {
+        const char* name;
+        Weighting weighting;
+        int top_k;
+    };
+    const Variant variants[] = {{"correlation (all 97 channels)", Weighting::Correlation, 0},
+                                {"correlation top-k 16", Weighting::Correlation, 16},
+                                {"correlation top-k 8", Weighting::Correlation, 8},
+                                {"physical radius 2", Weighting::Physical, 0}};
+    for (const Variant& v : variants) {
+        const PixelParams p = pixel_params_for(v.weighting, v.top_k, 1200);
+        std::printf("%-44s %10.1f\n", v.name, best_ms([&] { pixel(one, p); }));
+    }
+
+    std::printf("\ngrowth, pixel correlation (all), ms\n%-10s %12s %12s %12s %12s\n", "", "1x", "2x", "4x", "8x");
+    std::printf("%-10s", "input");
+    for (int copies : {1, 2, 4, 8}) {
+        const std::vector<Texture> many(static_cast<std::size_t>(copies), texture);
+        const PixelParams p = pixel_params_for(Weighting::Correlation, 0, 1200);
+        std::printf(" %12.1f", best_ms([&] { pixel(many, p); }, copies > 2 ? 1 : g_repetitions));
+    }
+    std::printf("   (the clip given 1..8 times; 1200 output frames)\n%-10s", "output");
+    for (int factor : {1, 2, 4, 8}) {
+        const PixelParams p = pixel_params_for(Weighting::Correlation, 0, 1200 * factor);
+        std::printf(" %12.1f", best_ms([&] { pixel(one, p); }, factor > 2 ? 1 : g_repetitions));
+    }
+    std::printf("   (1200..9600 output frames; 517 input frames)\n");
+
+    // The reference scans every candidate for every channel with the definition: far too
+    // slow for 1200 frames, so both run the same short output and the ratio is per frame.
+    std::printf("\nfast vs brute-force reference (same run, %s)\n", "n=20");
+    std::printf("%-32s %8s %12s %12s %10s %10s\n", "", "frames", "fast ms", "ref ms", "ratio", "identical");
+    for (const Variant& v : {variants[0], variants[2], variants[3]}) {
+        const int frames = v.weighting == Weighting::Physical ? 260 : 60;
+        const PixelParams fast_p = pixel_params_for(v.weighting, v.top_k, frames);
+        const PixelParams ref_p = pixel_params_for(v.weighting, v.top_k, frames, true);
+        MethodOutput fast, ref;
+        const double fast_ms = best_ms([&] { fast = pixel(one, fast_p); });
+        const double ref_ms = best_ms([&] { ref = pixel(one, ref_p); }, 1);
+        const bool same = fast.values == ref.values && fast.provenance.frame == ref.provenance.frame;
+        std::printf("%-32s %8d %12.2f %12.1f %9.0fx %10s\n", v.name, frames, fast_ms, ref_ms, ref_ms / fast_ms,
+                    same ? "yes" : "NO");
+        const double full_fast = best_ms([&] { pixel(one, pixel_params_for(v.weighting, v.top_k, 1200)); }, 1);
+        const double per_frame_ref = ref_ms / (frames - 20);
+        std::printf("%-32s %8d %12.1f %12.0f %9.0fx %10s\n", "  scaled to 1200 frames", 1200, full_fast,
+                    per_frame_ref * 1180, per_frame_ref * 1180 / full_fast, "(est.)");
+    }
+
+    std::printf("\njoint, n=20, 1200 output frames%14s\n", "ms");
+    for (Weighting w : {Weighting::Correlation, Weighting::Physical}) {
+        JointParams p;
+        p.weighting = w;
+        p.frames = 1200;
+        const double ms = best_ms([&] { (void)synthesize_joint(one, walk.skeleton, p); });
+        std::printf("%-44s %10.1f\n", w == Weighting::Correlation ? "RV-coefficient weights" : "physical (tree steps)", ms);
+    }
+    return 0;
+}

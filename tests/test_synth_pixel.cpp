@@ -1,0 +1,196 @@
+// Method 1, pixel (Efros-Leung per channel), on real CMU walks.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/io/motion_file.h"
+#include "core/synth/pixel.h"
+#include "core/synth/texture.h"
+#include "support.h"
+
+using namespace motex;
+
+namespace {
+
+// CMU 07_05 as BVH: frame 0 is the conversion's T-pose, the 517 walk frames follow.
+Texture walk_07_05() {
+    Result<Motion> m = load_motion(test::mocap("cmu-bvh/motion-viewer/07_05.bvh"));
+    REQUIRE(m.ok());
+    Motion walk = *m;
+    walk.frames = FrameImage(walk.frames.bottomRows(walk.frame_count() - 1));
+    return make_texture(walk);
+}
+
+const Texture& walk() {
+    static const Texture t = walk_07_05();
+    return t;
+}
+
+double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
+    if (column.size() < 2) return 0.0;
+    return (column.tail(column.size() - 1) - column.head(column.size() - 1)).cwiseAbs().maxCoeff();
+}
+
+double travel(const TextureMatrix& values, double fps) { return values.col(kForwardSpeed).sum() / fps; }
+
+PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlation) {
+    PixelParams p;
+    p.seed = seed;
+    p.weighting = weighting;
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("pixel rejects bad input", "[synth][pixel]") {
+    const Texture& t = walk();
+    CHECK_FALSE(synthesize_pixel({}, params(1)).ok());
+    PixelParams p = params(1);
+    p.neighborhood = 0;
+    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    p = params(1);
+    p.epsilon = -0.5;
+    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    p = params(1);
+    p.frames = 0;
+    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+
+    Texture short_clip = t;
+    short_clip.values = t.values.topRows(20);  // not longer than the neighbourhood of 20
+    const Result<MethodOutput> too_short = synthesize_pixel({short_clip}, params(1));
+    REQUIRE_FALSE(too_short.ok());
+    CHECK(too_short.error().message.find("expected an input longer than the neighborhood") != std::string::npos);
+
+    Texture fewer_columns = t;
+    fewer_columns.values = t.values.leftCols(10);
+    const Result<MethodOutput> mismatch = synthesize_pixel({t, fewer_columns}, params(1));
+    REQUIRE_FALSE(mismatch.ok());
+    CHECK(mismatch.error().message.find("expected every input to have 97 columns") != std::string::npos);
+
+    Texture with_nan = t;
+    with_nan.values(5, 5) = std::nan("");
+    CHECK_FALSE(synthesize_pixel({with_nan}, params(1)).ok());
+}
+
+TEST_CASE("keep_top_k keeps the diagonal and the largest weights", "[synth][pixel]") {
+    Eigen::MatrixXd w(3, 3);
+    w << 1.0, 0.2, 0.7,  //
+        0.9, 1.0, 0.3,   //
+        0.5, 0.5, 1.0;
+    const Eigen::MatrixXd k2 = keep_top_k(w, 2);
+    CHECK(k2(0, 0) == 1.0);
+    CHECK(k2(0, 1) == 0.0);
+    CHECK(k2(0, 2) == 0.7);
+    CHECK(k2(1, 0) == 0.9);
+    CHECK(k2(2, 0) == 0.5);  // tie with column 1: the lower index wins
+    CHECK(k2(2, 1) == 0.0);
+    CHECK(keep_top_k(w, 0) == w);
+    const Eigen::VectorXd g = gaussian_lag_weights(20);
+    CHECK(g[0] == 1.0);
+    CHECK(g[19] == Approx(std::exp(-0.5 * 19.0 * 19.0 / 25.0)));
+}
+
+TEST_CASE("pixel grows a CMU walk that keeps walking", "[synth][pixel]") {
+    const Texture& in = walk();
+    REQUIRE(in.frame_count() == 517);
+    REQUIRE(in.column_count() == 97);
+
+    for (Weighting weighting : {Weighting::Correlation, Weighting::Physical}) {
+        const Result<MethodOutput> out = synthesize_pixel({in}, params(7, weighting));
+        REQUIRE(out.ok());
+        const MethodOutput& o = *out;
+        INFO((weighting == Weighting::Physical ? "physical" : "correlation") << ": " << o.notes.front());
+        REQUIRE(o.values.rows() == 1200);
+        REQUIRE(o.values.cols() == 97);
+        CHECK(o.values.allFinite());
+        CHECK((o.provenance.frame.array() >= 0).all());
+        CHECK((o.provenance.frame.array() < 517).all());
+
+        // Not a replay: no stretch of output frames copies consecutive input frames for as
+        // long as the shortest stride of this slow walk (its strides last about 1.5 s).
+        const int replay = longest_replay_run(o.provenance);
+        INFO("longest replay run " << replay << " frames");
+        CHECK(replay < static_cast<int>(1.1 * in.fps));
+        CHECK(o.seams.size() > 10);
+
+        // Continuity: a channel that jumps to another input place lands where the window
+        // matched, within the match tolerance, not anywhere in its range. The tolerance is a
+        // fraction of the channel's spread across strides (a knee's same-phase angle varies by
+        // a few degrees from stride to stride of this walk), which is several times the
+        // largest single step at 120 fps (0.4-7.6 degrees): measured worst 5.5x (correlation)
+        // and 6.7x (physical); 8x is the bound, a jump across the range would be 10-20x.
+        double worst_ratio = 0.0;
+        for (int c = 0; c < in.column_count(); ++c) {
+            if (!in.columns[c].is_angle) continue;
+            const double in_step = max_abs_step(in.values.col(c));
+            const double out_step = max_abs_step(o.values.col(c));
+            worst_ratio = std::max(worst_ratio, out_step / std::max(in_step, 1e-9));
+        }
+        INFO("worst angle step ratio output/input " << worst_ratio);
+        CHECK(worst_ratio < 8.0);
+
+        // The root keeps walking: forward travel ~ input speed x output duration.
+        const double in_speed = travel(in.values, in.fps) / (in.frame_count() / in.fps);
+        const double expected = in_speed * (o.values.rows() / in.fps);
+        const double got = travel(o.values, in.fps);
+        INFO("travel " << got << " expected " << expected);
+        CHECK(got == Approx(expected).epsilon(0.3));
+    }
+}
+
+TEST_CASE("pixel is deterministic for a seed", "[synth][pixel]") {
+    const Texture& in = walk();
+    PixelParams p = params(3);
+    p.frames = 400;
+    const MethodOutput a = *synthesize_pixel({in}, p);
+    const MethodOutput b = *synthesize_pixel({in}, p);
+    CHECK(a.values == b.values);
+    CHECK(a.provenance.frame == b.provenance.frame);
+    p.seed = 4;
+    const MethodOutput c = *synthesize_pixel({in}, p);
+    CHECK(a.values != c.values);
+}
+
+TEST_CASE("pixel fast path makes the brute-force scan's choices", "[synth][pixel]") {
+    // A short neighbourhood and run limit keep the brute-force scan quick while making the
+    // walk jump several times inside the compared stretch.
+    const Texture& in = walk();
+    for (Weighting weighting : {Weighting::Physical, Weighting::Correlation}) {
+        for (std::uint64_t seed : {1u, 2u, 3u}) {
+            PixelParams p = params(seed, weighting);
+            p.frames = weighting == Weighting::Physical ? 160 : 70;
+            p.neighborhood = 8;
+            p.max_run = 12;
+            const MethodOutput fast = *synthesize_pixel({in}, p);
+            p.reference = true;
+            const MethodOutput slow = *synthesize_pixel({in}, p);
+            INFO("seed " << seed << (weighting == Weighting::Physical ? " physical" : " correlation"));
+            CHECK(fast.provenance.frame == slow.provenance.frame);
+            CHECK(fast.provenance.clip == slow.provenance.clip);
+            CHECK(fast.values == slow.values);
+            CHECK(fast.seams == slow.seams);
+            CHECK(fast.seams.size() >= 3);
+        }
+    }
+}
+
+TEST_CASE("pixel draws from several clips of one skeleton", "[synth][pixel]") {
+    const std::string asf = test::mocap("cmu-amc/mocapPlayer/07-walk.asf");
+    std::vector<Texture> clips;
+    for (const char* name : {"07_01-walk.amc", "07_04-walk.amc", "07_05-walk.amc"}) {
+        LoadOptions options;
+        options.asf = asf;
+        const Result<Motion> m = load_motion(test::mocap(std::string("cmu-amc/mocapPlayer/") + name), options);
+        REQUIRE(m.ok());
+        clips.push_back(make_texture(*m));
+    }
+    PixelParams p = params(11);
+    p.frames = 900;
+    const Result<MethodOutput> out = synthesize_pixel(clips, p);
+    REQUIRE(out.ok());
+    std::vector<int> used(clips.size(), 0);
+    for (Eigen::Index i = 0; i < out->provenance.clip.size(); ++i) ++used[out->provenance.clip.data()[i]];
+    INFO("samples per clip " << used[0] << " " << used[1] << " " << used[2]);
+    CHECK(std::count_if(used.begin(), used.end(), [](int u) { return u > 0; }) >= 2);
+    CHECK(out->values.allFinite());
+}

@@ -22,7 +22,14 @@ CommandResult run_app(const std::string& arguments) {
     const char* display = std::getenv("DISPLAY");
     const std::string prefix =
         (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " " : "";
-    return run_command(prefix + shell_quote(MOTEX_APP_PATH) + " " + arguments);
+#ifdef MOTEX_SANITIZED
+    // Mesa's llvmpipe leaves 112 bytes from an unloaded module at exit, which LeakSanitizer
+    // cannot attribute or suppress by name; address and UB checks stay on for the app.
+    const std::string environment = "ASAN_OPTIONS=detect_leaks=0 ";
+#else
+    const std::string environment;
+#endif
+    return run_command(environment + prefix + shell_quote(MOTEX_APP_PATH) + " " + arguments);
 }
 
 struct Image {

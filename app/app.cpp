@@ -2,34 +2,80 @@
 
 #include <imgui.h>
 
+#include <filesystem>
+
 namespace motex::app {
 
-void App::set_document(Document doc, bool play) {
-    m_document = std::make_unique<Document>(std::move(doc));
-    m_playback.reset(m_document->frame_count(), m_document->motion.fps, play);
-    m_viewport.reset_camera(*m_document);
-    m_viewport.follow(*m_document, 0);
-}
+bool is_project_path(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
 Status App::open(const std::string& path, bool play) {
-    Result<Document> doc = load_document(path);
-    if (!doc) {
-        report_error(doc.error());
-        return doc.error();
+    const bool project = is_project_path(path);
+    Status opened = project ? m_editor.open_project(path) : m_editor.open_clip(path);
+    if (!opened) {
+        report_error(project ? "Could not open the project" : "Could not open the motion", opened.error());
+        return opened;
     }
-    set_document(std::move(*doc), play);
+    sync_document(play);
     return Ok{};
 }
 
-void App::report_error(const Error& error) {
-    m_error_popup.show("Could not open the motion", error.to_string());
-    if (!m_document) m_note = "No motion loaded: " + error.to_string();
+void App::report_error(const std::string& title, const Error& error) {
+    const std::string text = error.file.empty() ? error.message : error.to_string();
+    m_error_popup.show(title, text);
+    if (!m_document) m_note = "No motion loaded: " + text;
+}
+
+void App::offer_recovery(ProjectFile autosave, std::string autosave_path) {
+    m_recovery.offer(std::move(autosave), std::move(autosave_path));
+}
+
+std::string App::window_title() const {
+    std::string title = "motex";
+    if (const ClipState* clip = m_editor.state().current_clip())
+        title += " - " + std::filesystem::path(clip->path).filename().string();
+    if (!m_editor.project_path().empty())
+        title += " [" + std::filesystem::path(m_editor.project_path()).filename().string() + "]";
+    if (!m_editor.is_clean()) title += " *";
+    return title;
+}
+
+void App::sync_document(bool play) {
+    const ShownClip wanted{m_editor.current_motion(), m_editor.state().in_place};
+    if (wanted == m_shown) return;
+    const bool same_clip = wanted.motion == m_shown.motion;
+    m_shown = wanted;
+    if (!wanted.motion) {
+        m_document.reset();
+        m_playback.reset(0, 30.0, false);
+        return;
+    }
+    Result<Motion> motion = m_editor.display_motion();
+    Result<Document> doc = motion ? make_document(m_editor.state().current_clip()->path, std::move(*motion))
+                                  : Result<Document>(motion.error());
+    if (!doc) {
+        report_error("Could not show the motion", doc.error());
+        return;
+    }
+    const int frame = m_playback.frame();
+    const bool playing = m_playback.playing();
+    m_document = std::make_unique<Document>(std::move(*doc));
+    m_playback.reset(m_document->frame_count(), m_document->motion.fps, same_clip ? playing : play);
+    if (same_clip) {
+        m_playback.seek(frame);
+    } else {
+        m_viewport.reset_camera(*m_document);
+    }
+    m_viewport.follow(*m_document, m_playback.frame());
 }
 
 void App::update(double seconds) {
     const ImGuiIO& io = ImGui::GetIO();
     // A modal popup owns the keyboard: Space must not start playback behind it.
-    if (!m_error_popup.is_pending()) m_timeline.handle_shortcuts(io, m_playback);
+    if (!modal_open()) {
+        m_timeline.handle_shortcuts(io, m_playback, m_editor);
+        m_history.handle_shortcuts(io, m_editor);
+    }
+    sync_document(false);
     m_viewport.handle_input(io, document(), m_playback.frame());
     m_playback.update(seconds);
     if (m_document) m_viewport.follow(*m_document, m_playback.frame());
@@ -39,7 +85,10 @@ void App::display(const Layout& layout) { m_viewport.display(m_renderer, layout,
 
 void App::gui(const Layout& layout) {
     m_viewport.gui(layout);
-    m_timeline.gui(layout, m_playback, document(), m_note);
+    m_timeline.gui(layout, m_playback, m_editor, document(), m_note);
+    if (m_timeline.history_requested()) m_history.toggle();
+    m_history.gui(m_editor);
+    if (Status recovered = m_recovery.gui(m_editor); !recovered) report_error("Could not recover the autosave", recovered.error());
     m_error_popup.gui();
 }
 

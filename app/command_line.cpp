@@ -21,6 +21,12 @@ bool parse_size(const std::string& text, int& width, int& height) {
            width <= kMaxImageSide && height <= kMaxImageSide;
 }
 
+bool parse_seconds(const std::string& text, double& out) {
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+    return ec == std::errc() && ptr == end && out >= 0.0 && out <= 3600.0;
+}
+
 Error flag_error(const std::string& message) { return make_error("motex", message); }
 
 }  // namespace
@@ -29,7 +35,9 @@ std::string usage_text() {
     return "usage: motex [FILE]\n"
            "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [FILE]\n"
            "       motex --benchmark N [--size WxH] [--msaa N] [FILE]\n"
-           "FILE is a BVH, ASF/AMC or glTF motion; without it motex opens assets/walk.bvh.\n";
+           "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
+           "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
+           "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
@@ -60,16 +68,28 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
                 options.benchmark_frames > 1000000)
                 return flag_error("expected a frame count (1 to 1000000) after --benchmark");
             ++i;
+        } else if (arg == "--script") {
+            if (!has_value) return flag_error("expected a script path after --script");
+            options.script = arguments[++i];
+        } else if (arg == "--recover") {
+            options.recover = true;
+        } else if (arg == "--autosave-interval") {
+            if (!has_value || !parse_seconds(arguments[i + 1], options.autosave_interval))
+                return flag_error("expected seconds (0 to 3600) after --autosave-interval");
+            ++i;
         } else if (arg.size() > 1 && arg[0] == '-') {
-            return flag_error("expected one of --screenshot, --frame, --size, --msaa, --benchmark, --help; got " + arg);
+            return flag_error(
+                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --script, --recover, "
+                "--autosave-interval, --help; got " +
+                arg);
         } else if (options.file.empty()) {
             options.file = arg;
         } else {
             return flag_error("expected a single FILE, got a second one: " + arg);
         }
     }
-    if (options.screenshot && options.benchmark_frames > 0)
-        return flag_error("expected either --screenshot or --benchmark, not both");
+    if (int(options.screenshot.has_value()) + int(options.benchmark_frames > 0) + int(options.script.has_value()) > 1)
+        return flag_error("expected one of --screenshot, --benchmark and --script, not several");
     return options;
 }
 

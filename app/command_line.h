@@ -3,6 +3,9 @@
 //   motex [FILE]                                        interactive window
 //   motex --screenshot OUT.png [--frame N] [--size WxH] [FILE]   one frame to a PNG, then exit
 //   motex --benchmark N [--size WxH] [FILE]              N frames offscreen, prints ms per frame
+//   motex --script FILE.txt [--recover] [--size WxH] [FILE]  runs UI commands (app/model/script.h), headless
+// FILE is a motion or a project (.json). --recover takes over the autosave of a session that
+// did not exit cleanly; --autosave-interval S sets how often edits are autosaved (seconds).
 // Headless modes also take --msaa N (1, 2, 4 or 8 samples; default 4).
 #include <optional>
 #include <string>
@@ -20,6 +23,9 @@ struct AppOptions {
     int width = 1280;                       // --size, pixels; the window size when interactive
     int height = 720;
     int msaa_samples = 4;                   // --msaa, samples of the offscreen framebuffer
+    std::optional<std::string> script;      // script of UI commands: headless, then exit
+    bool recover = false;                   // take over the autosave without asking
+    double autosave_interval = 3.0;         // seconds between autosaves while editing
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }
 };
@@ -29,7 +35,7 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
 
 std::string usage_text();
 
-// FILE if given, else assets/walk.bvh under MOTEX_ASSET_DIR.
+// FILE if given, else assets/walk.bvh under MOTEX_ASSET_DIR (not for --script: it starts empty).
 std::string motion_path(const AppOptions& options);
 
 }  // namespace motex::app

@@ -36,13 +36,17 @@ void measure_figure(Document& doc) {
 Result<Document> load_document(const std::string& path) {
     Result<Motion> motion = load_motion(path);
     if (!motion) return motion.error();
-    if (motion->frame_count() == 0) return make_error(path, "expected at least one frame of motion, found none");
-    if (motion->skeleton.joint_count() == 0) return make_error(path, "expected at least one joint, found none");
-    if (std::string problem = motion->validate(); !problem.empty()) return make_error(path, problem);
+    return make_document(path, std::move(*motion));
+}
+
+Result<Document> make_document(const std::string& path, Motion motion) {
+    if (motion.frame_count() == 0) return make_error(path, "expected at least one frame of motion, found none");
+    if (motion.skeleton.joint_count() == 0) return make_error(path, "expected at least one joint, found none");
+    if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, problem);
 
     Document doc;
     doc.path = path;
-    doc.motion = std::move(*motion);
+    doc.motion = std::move(motion);
     doc.poses = forward_kinematics(doc.motion);
     doc.frame = render::world_frame_of(doc.motion);
     measure_figure(doc);

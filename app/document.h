@@ -1,7 +1,8 @@
 #pragma once
 // The open document: one motion plus what the viewer derives from it once on load (FK of
 // every frame, the conversion to the render world, how big the figure is, where it walks).
-// Later issues add stride marks and synthesis parameters here, changed only through commands.
+// The editable part (marks, trims, parameters) is not here but in the Editor's DocumentState
+// (app/model/editor.h); a Document is rebuilt from it when the clip or the in-place flag changes.
 #include <string>
 
 #include <glm/glm.hpp>
@@ -30,5 +31,8 @@ struct Document {
 // Loads any format core's load_motion reads and derives the viewer data. Fails with the
 // loader's error, or when the motion has no frames or no joints.
 Result<Document> load_document(const std::string& path);
+// The viewer data of an already loaded `motion` (the editor's clip, in place or not) shown
+// under the name `path`. Fails when the motion has no frames or no joints.
+Result<Document> make_document(const std::string& path, Motion motion);
 
 }  // namespace motex::app

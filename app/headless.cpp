@@ -2,12 +2,10 @@
 #include <cstdio>
 #include <ctime>
 
-#include "app/app.h"
-#include "app/platform_window.h"
-#include "app/png_file.h"
+#include "app/headless_stage.h"
+#include "core/io/png.h"
 #include "app/runners.h"
 #include "render/gl_check.h"
-#include "render/render_target.h"
 
 namespace motex::app {
 
@@ -23,39 +21,20 @@ int fail(const std::string& message) {
 
 // "motex: file:line:col: error: expected ..." (the error names its own file).
 int fail(const Error& error) {
-    std::fprintf(stderr, "motex: %s\n", error.to_string().c_str());
+    std::fprintf(stderr, "motex: %s\n", error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
     return 1;
 }
 
-// One full frame of the window (3D view + ImGui) into `target`.
-void render_frame(PlatformWindow& window, App& app, render::OffscreenTarget& target, double seconds) {
-    const Layout layout = window.begin_gui_frame(target.width(), target.height());
-    app.update(seconds);
-    target.begin_frame(glm::vec3(0.12f, 0.125f, 0.133f));
-    app.display(layout);
-    app.gui(layout);
-    window.render_gui();
-}
-
-int take_screenshot(PlatformWindow& window, App& app, render::OffscreenTarget& target, const std::string& path) {
-    for (int i = 0; i < kSettleFrames; ++i) render_frame(window, app, target, 0.0);
-    const std::vector<std::uint8_t> pixels = target.read_rgba8();
-    if (!app.gl_errors().empty()) return fail(app.gl_errors());
-    if (Status written = write_png(path, pixels, target.width(), target.height()); !written)
-        return fail(written.error());
-    std::printf("wrote %s (%dx%d, frame %d)\n", path.c_str(), target.width(), target.height(), app.playback().frame());
-    return 0;
-}
-
 // Steps one frame per render (not wall time) so every run draws the same poses.
-int run_benchmark(PlatformWindow& window, App& app, render::OffscreenTarget& target, int frames, int samples) {
-    for (int i = 0; i < kSettleFrames; ++i) render_frame(window, app, target, 0.0);
+int run_benchmark(HeadlessStage& stage, int frames, int samples) {
+    App& app = *stage.app;
+    for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     render::wait_for_gpu();
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
     for (int i = 0; i < frames; ++i) {
         app.playback().seek((app.playback().frame() + 1) % std::max(app.playback().frame_count(), 1));
-        render_frame(window, app, target, 0.0);
+        render_frame(stage, 0.0);
         render::wait_for_gpu();
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -64,34 +43,65 @@ int run_benchmark(PlatformWindow& window, App& app, render::OffscreenTarget& tar
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
     std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui) on %s: %.2f ms per frame (%.1f fps), %.2f ms CPU per frame\n",
-                frames, target.width(), target.height(), samples, render::gl_context_summary().c_str(),
+                frames, stage.target->width(), stage.target->height(), samples, render::gl_context_summary().c_str(),
                 1000.0 * seconds / frames, frames / seconds, 1000.0 * cpu_seconds / frames);
     return 0;
 }
 
 }  // namespace
 
+Result<HeadlessStage> create_headless_stage(int width, int height, int msaa_samples, Editor editor) {
+    HeadlessStage stage;
+    Result<std::unique_ptr<PlatformWindow>> window = PlatformWindow::create({64, 64, false, "motex"});
+    if (!window) return make_error("", window.error().message);
+    stage.window = std::move(*window);
+    Result<render::SceneRenderer> renderer = render::SceneRenderer::create();
+    if (!renderer) return renderer.error();
+    Result<render::OffscreenTarget> target = render::OffscreenTarget::create(width, height, msaa_samples);
+    if (!target) return make_error("", target.error().message);
+    stage.target.emplace(std::move(*target));
+    stage.app = std::make_unique<App>(std::move(*renderer), std::move(editor));
+    stage.app->sync_document(false);
+    return stage;
+}
+
+void render_frame(HeadlessStage& stage, double seconds) {
+    const Layout layout = stage.window->begin_gui_frame(stage.target->width(), stage.target->height());
+    stage.app->update(seconds);
+    stage.target->begin_frame(glm::vec3(0.12f, 0.125f, 0.133f));
+    stage.app->display(layout);
+    stage.app->gui(layout);
+    stage.window->render_gui();
+}
+
+Status write_screenshot(HeadlessStage& stage, const std::string& path) {
+    for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
+    const std::vector<std::uint8_t> pixels = stage.target->read_rgba8();
+    if (!stage.app->gl_errors().empty()) return make_error("", stage.app->gl_errors());
+    return write_png(path, pixels, stage.target->width(), stage.target->height());
+}
+
 int run_headless(const AppOptions& options) {
     // Load first: a bad file fails fast with its message and never needs a display.
     const std::string path = motion_path(options);
-    Result<Document> doc = load_document(path);
-    if (!doc) return fail(doc.error());
-    if (options.frame >= doc->frame_count())
-        return fail("expected --frame between 0 and " + std::to_string(doc->frame_count() - 1) + ", got " +
+    Editor editor;
+    if (Status opened = is_project_path(path) ? editor.open_project(path) : editor.open_clip(path); !opened)
+        return fail(opened.error());
+    if (editor.current_frame_count() == 0) return fail(make_error(path, "expected a project with at least one clip"));
+    if (options.frame >= editor.current_frame_count())
+        return fail("expected --frame between 0 and " + std::to_string(editor.current_frame_count() - 1) + ", got " +
                     std::to_string(options.frame));
 
-    Result<std::unique_ptr<PlatformWindow>> window = PlatformWindow::create({64, 64, false, "motex"});
-    if (!window) return fail(window.error().message);
-    Result<render::SceneRenderer> renderer = render::SceneRenderer::create();
-    if (!renderer) return fail(renderer.error());
-    Result<render::OffscreenTarget> target = render::OffscreenTarget::create(options.width, options.height, options.msaa_samples);
-    if (!target) return fail(target.error().message);
-
-    App app(std::move(*renderer));
-    app.set_document(std::move(*doc), false);
-    app.playback().seek(options.frame);
-    if (options.screenshot) return take_screenshot(**window, app, *target, *options.screenshot);
-    return run_benchmark(**window, app, *target, options.benchmark_frames, options.msaa_samples);
+    Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
+    if (!stage) return fail(stage.error());
+    stage->app->playback().seek(options.frame);
+    if (options.screenshot) {
+        if (Status written = write_screenshot(*stage, *options.screenshot); !written) return fail(written.error());
+        std::printf("wrote %s (%dx%d, frame %d)\n", options.screenshot->c_str(), stage->target->width(),
+                    stage->target->height(), stage->app->playback().frame());
+        return 0;
+    }
+    return run_benchmark(*stage, options.benchmark_frames, options.msaa_samples);
 }
 
 }  // namespace motex::app

@@ -6,7 +6,7 @@
 namespace motex::app {
 
 namespace {
-constexpr float kTimelineHeight = 78.0f;  // logical units at ui scale 1: slider row, buttons, status
+constexpr float kTimelineHeight = 112.0f;  // logical units at ui scale 1: slider, ruler, edit buttons, status
 }
 
 Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float ui_scale) {

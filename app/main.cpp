@@ -17,5 +17,6 @@ int main(int argc, char** argv) {
         std::fputs(motex::app::usage_text().c_str(), stdout);
         return 0;
     }
+    if (options->script) return motex::app::run_script_mode(*options);
     return options->headless() ? motex::app::run_headless(*options) : motex::app::run_interactive(*options);
 }

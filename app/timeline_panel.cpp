@@ -4,11 +4,19 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 namespace motex::app {
 
-void TimelinePanel::handle_shortcuts(const ImGuiIO& io, Playback& playback) {
+namespace {
+constexpr float kRulerHeight = 20.0f;  // logical units at ui scale 1
+}
+
+void TimelinePanel::handle_shortcuts(const ImGuiIO& io, Playback& playback, Editor& editor) {
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
+    // GLFW reports letters by their upper-case ASCII codes.
+    if (!io.KeyCtrl && ImGui::IsKeyPressed('M', false)) add_mark_here(playback, editor);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete), false)) delete_selected_mark(editor);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) playback.toggle();
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) playback.step(+1);
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_LeftArrow))) playback.step(-1);
@@ -25,7 +33,55 @@ std::string status_text(const Document& doc) {
     return text;
 }
 
-void TimelinePanel::gui(const Layout& layout, Playback& playback, const Document* doc, const std::string& note) {
+void TimelinePanel::report(const Status& status) {
+    m_problem = status ? std::string() : status.error().message;
+}
+
+void TimelinePanel::add_mark_here(const Playback& playback, Editor& editor) {
+    const Status added = editor.add_mark(playback.frame());
+    report(added);
+    if (added) m_ruler.select(playback.frame());
+}
+
+void TimelinePanel::delete_selected_mark(Editor& editor) {
+    if (m_ruler.selected() < 0) return;
+    report(editor.remove_mark(m_ruler.selected()));
+    m_ruler.select(-1);
+}
+
+void TimelinePanel::edit_buttons(const Playback& playback, Editor& editor) {
+    if (ImGui::Button("Add mark (M)")) add_mark_here(playback, editor);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(m_ruler.selected() < 0);
+    if (ImGui::Button("Delete mark")) delete_selected_mark(editor);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Detect strides")) report(editor.detect_marks());
+    ImGui::SameLine();
+    const ClipState* clip = editor.state().current_clip();
+    const int last = editor.current_frame_count() - 1;
+    if (ImGui::Button("Trim start here")) report(editor.set_trim(playback.frame(), clip->trim_end(last + 1)));
+    ImGui::SameLine();
+    if (ImGui::Button("Trim end here")) report(editor.set_trim(clip->trim_first, playback.frame()));
+    ImGui::SameLine();
+    if (ImGui::Button("Untrim")) report(editor.set_trim(0, last));
+    ImGui::SameLine();
+    bool in_place = editor.state().in_place;
+    if (ImGui::Checkbox("In place", &in_place)) report(editor.set_in_place(in_place));
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!editor.history().can_undo());
+    if (ImGui::Button("Undo")) editor.undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!editor.history().can_redo());
+    if (ImGui::Button("Redo")) editor.redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("History")) m_history_requested = true;
+}
+
+void TimelinePanel::gui(const Layout& layout, Playback& playback, Editor& editor, const Document* doc,
+                        const std::string& note) {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
     ImGui::SetNextWindowPos(ImVec2(0.0f, layout.height - layout.timeline_height));
@@ -53,10 +109,15 @@ void TimelinePanel::gui(const Layout& layout, Playback& playback, const Document
         if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d", ImGuiSliderFlags_AlwaysClamp)) playback.seek(frame);
         ImGui::SameLine();
         ImGui::TextUnformatted(time_label);
+
+        m_ruler.gui(playback, editor, kRulerHeight * ImGui::GetFontSize() / 13.0f);
+        if (has_clip && editor.current_frame_count() > 0) edit_buttons(playback, editor);
         ImGui::EndDisabled();
 
         ImGui::Separator();
-        if (doc != nullptr) ImGui::TextUnformatted(status_text(*doc).c_str());
+        const std::string& problem = m_problem.empty() ? m_ruler.problem() : m_problem;
+        if (!problem.empty()) ImGui::TextColored(ImVec4(0.95f, 0.55f, 0.55f, 1.0f), "%s", problem.c_str());
+        else if (doc != nullptr) ImGui::TextUnformatted(status_text(*doc).c_str());
         else ImGui::TextDisabled("%s", note.c_str());
     }
     ImGui::End();

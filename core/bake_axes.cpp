@@ -1,6 +1,8 @@
 #include "core/bake_axes.h"
 
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include "core/fk.h"
 
@@ -71,13 +73,14 @@ Motion bake_joint_axes(const Motion& motion) {
         int next = to.first_column;
         for (size_t i = 0; i < from.channels.size(); ++i)
             if (is_position(from.channels[i])) out.frames.col(next++) = motion.frames.col(from.first_column + Eigen::Index(i));
-        const int rotation_column = next;
-        Vec3 previous(0.0);
+        const std::vector<double> zeros(to.channels.size(), 0.0);
         for (int t = 0; t < frames; ++t) {
             const Quat local = local_transform(from, frame_span(motion.frames, t)).rotation;
-            const Vec3 angles = quat_to_euler(to.rotation_order, local, previous);
-            for (int k = 0; k < 3; ++k) out.frames(t, rotation_column + k) = angles[k];
-            previous = angles;
+            const std::span<double> row(out.frames.row(t).data() + to.first_column, to.channels.size());
+            const std::span<const double> previous =
+                t > 0 ? frame_span(out.frames, t - 1).subspan(static_cast<std::size_t>(to.first_column), to.channels.size())
+                      : std::span<const double>(zeros);
+            set_rotation_channels(to, local, previous, row);
         }
     }
     return out;

@@ -24,6 +24,25 @@ JointTransform local_transform(const Joint& joint, std::span<const double> frame
     return local;
 }
 
+void set_rotation_channels(const Joint& joint, const Quat& local_rotation, std::span<const double> hint,
+                           std::span<double> out) {
+    // Slot k of the rotation order for each rotation channel, -1 for position channels.
+    auto slot_of = [&](ChannelType c) {
+        if (!is_rotation(c)) return -1;
+        for (int k = 0; k < 3; ++k)
+            if (joint.rotation_order.axes[k] == channel_axis(c)) return k;
+        return -1;
+    };
+    Vec3 previous(0.0);
+    for (std::size_t i = 0; i < joint.channels.size(); ++i)
+        if (const int k = slot_of(joint.channels[i]); k >= 0) previous[k] = hint[i];
+    const bool no_axis = joint.axis == Quat(1.0, 0.0, 0.0, 0.0);  // BVH: the rotation as it is, to the bit
+    const Quat r = no_axis ? local_rotation : glm::conjugate(joint.axis) * local_rotation * joint.axis;
+    const Vec3 angles = quat_to_euler(joint.rotation_order, r, previous);
+    for (std::size_t i = 0; i < joint.channels.size(); ++i)
+        if (const int k = slot_of(joint.channels[i]); k >= 0) out[i] = angles[k];
+}
+
 void world_transforms(const Skeleton& skeleton, std::span<const double> frame, std::span<JointTransform> out) {
     for (int j = 0; j < skeleton.joint_count(); ++j) {
         const Joint& joint = skeleton.joints[j];

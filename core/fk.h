@@ -17,6 +17,15 @@ struct JointTransform {
 // channels are the local translation, as Blender reads them), rotation = axis * R * axis^-1.
 JointTransform local_transform(const Joint& joint, std::span<const double> frame);
 
+// The inverse of local_transform's rotation: the joint's rotation channel values (degrees)
+// for the local rotation `local_rotation` (axis * R * axis^-1). hint and out are indexed like
+// joint.channels (same size); of all Euler solutions the one nearest the hint's rotation
+// values (usually the previous frame's) is written to out's rotation channels, so a sequence
+// of frames stays continuous. Position channels of out are left alone; a rotation axis the
+// joint has no channel for reads as 0 and is not written.
+void set_rotation_channels(const Joint& joint, const Quat& local_rotation, std::span<const double> hint,
+                           std::span<double> out);
+
 // World transforms of every joint for one frame. `out` must hold joint_count() entries.
 void world_transforms(const Skeleton& skeleton, std::span<const double> frame, std::span<JointTransform> out);
 

@@ -10,15 +10,25 @@ set(MOTEX_TEST_DEFINITIONS
 
 # One Catch2 main and the shared helpers, compiled once for every test executable.
 add_library(motex_catch_main OBJECT catch_main.cpp support.cpp)
-target_link_libraries(motex_catch_main PUBLIC Catch2::Catch2 PRIVATE motex_warnings)
+target_link_libraries(motex_catch_main PUBLIC Catch2::Catch2 PkgConfig::STB PRIVATE motex_warnings)
 target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
+
+# Unit tests of the app's editing model (app/model, no window) need motex_app_model, which
+# exists only when the app is built.
+set(MOTEX_APP_MODEL_TESTS test_command_stack)
 
 # tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
 file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${MOTEX_CORE_TESTS})
   get_filename_component(name ${source} NAME_WE)
+  if(name IN_LIST MOTEX_APP_MODEL_TESTS AND NOT TARGET motex_app_model)
+    continue()
+  endif()
   add_executable(${name} ${source} $<TARGET_OBJECTS:motex_catch_main>)
-  target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2)
+  if(name IN_LIST MOTEX_APP_MODEL_TESTS)
+    target_link_libraries(${name} PRIVATE motex_app_model)
+  endif()
+  target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
   target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS})
   if(name MATCHES "^test_cli")
     add_dependencies(${name} motex-cli)  # these run the command-line tool

@@ -1,5 +1,6 @@
 #include "support.h"
 
+#include <stb_image.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -25,14 +26,22 @@ std::string shell_quote(const std::string& s) {
     return out + "'";
 }
 
-namespace {
-std::string slurp(const std::string& path) {
+std::string read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
 }
-}  // namespace
+
+RgbImage load_png(const std::string& path) {
+    RgbImage image;
+    int channels = 0;
+    unsigned char* pixels = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
+    if (pixels == nullptr) return {};
+    image.rgb.assign(pixels, pixels + static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 3);
+    stbi_image_free(pixels);
+    return image;
+}
 
 CommandResult run_command(const std::string& command_line) {
     static int counter = 0;
@@ -42,8 +51,8 @@ CommandResult run_command(const std::string& command_line) {
     const int status = std::system(full.c_str());
     CommandResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    r.out = slurp(out_path);
-    r.err = slurp(err_path);
+    r.out = read_file(out_path);
+    r.err = read_file(err_path);
     std::filesystem::remove_all(base);
     return r;
 }

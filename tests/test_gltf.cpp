@@ -19,13 +19,6 @@ using motex::test::mocap;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 void write_text(const std::string& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -47,7 +40,7 @@ struct Reference {
 
     static Reference open(const std::string& path) {
         Reference ref;
-        const std::string bytes = slurp(path);
+        const std::string bytes = motex::test::read_file(path);
         if (bytes.compare(0, 4, "glTF") == 0) {
             uint32_t json_length = 0, bin_length = 0;
             std::memcpy(&json_length, bytes.data() + 12, 4);
@@ -58,7 +51,7 @@ struct Reference {
         } else {
             ref.doc = nlohmann::json::parse(bytes);
             const std::string uri = ref.doc["buffers"][0]["uri"];
-            ref.bin = slurp((std::filesystem::path(path).parent_path() / uri).string());
+            ref.bin = motex::test::read_file((std::filesystem::path(path).parent_path() / uri).string());
         }
         return ref;
     }
@@ -252,7 +245,7 @@ TEST_CASE("load_gltf rejects bad input with errors naming the file", "[gltf]") {
         CHECK(r.error().column == 33);
     }
     SECTION("truncated GLB") {
-        const std::string bytes = slurp(mocap("gltf/delfem2/RiggedSimple.glb"));
+        const std::string bytes = motex::test::read_file(mocap("gltf/delfem2/RiggedSimple.glb"));
         write_text(dir + "/cut.glb", bytes.substr(0, bytes.size() / 2));
         REQUIRE_FALSE(load_gltf(dir + "/cut.glb"));
     }
@@ -395,7 +388,7 @@ TEST_CASE("imported world positions match an independent evaluation of the node 
 
 TEST_CASE("LINEAR, STEP and CUBICSPLINE samplers interpolate as the spec says", "[gltf]") {
     const std::string dir = motex::test::scratch_dir("gltf-interpolation");
-    std::string linear_text = slurp(motex::test::data("gltf/two_joints.gltf"));
+    std::string linear_text = motex::test::read_file(motex::test::data("gltf/two_joints.gltf"));
     std::string step_text = linear_text;
     step_text.replace(step_text.find("\"LINEAR\""), 8, "\"STEP\"");
     write_text(dir + "/step.gltf", step_text);
@@ -441,7 +434,7 @@ TEST_CASE("exported .gltf has a relative .bin and the expected structure", "[glt
     const std::string dir = motex::test::scratch_dir("gltf-export-structure");
     const Motion motion = load_or_fail(mocap("gltf/delfem2/CesiumMan.glb"));
     REQUIRE(save_gltf(motion, dir + "/man.gltf"));
-    const nlohmann::json doc = nlohmann::json::parse(slurp(dir + "/man.gltf"));
+    const nlohmann::json doc = nlohmann::json::parse(motex::test::read_file(dir + "/man.gltf"));
     CHECK(doc["buffers"][0]["uri"] == "man.bin");
     CHECK(doc["buffers"][0]["byteLength"].get<size_t>() == std::filesystem::file_size(dir + "/man.bin"));
     CHECK(doc["nodes"].size() == 19 + 1);  // the joints and the mesh node
@@ -499,7 +492,7 @@ TEST_CASE("Z-up motions are exported Y up", "[gltf][bvh]") {
 
 TEST_CASE("cyclic or shared node hierarchies are rejected", "[gltf]") {
     const std::string dir = motex::test::scratch_dir("gltf-cycle");
-    nlohmann::json doc = nlohmann::json::parse(slurp(motex::test::data("gltf/two_joints.gltf")));
+    nlohmann::json doc = nlohmann::json::parse(motex::test::read_file(motex::test::data("gltf/two_joints.gltf")));
     doc["nodes"][1]["children"] = {0};
     write_text(dir + "/cycle.gltf", doc.dump());
     const Result<Motion> cycle = load_gltf(dir + "/cycle.gltf");

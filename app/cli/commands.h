@@ -3,6 +3,7 @@
 // returns the function that runs it once the arguments are parsed.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -27,10 +28,27 @@ struct InputOptions {
     std::string file;
     std::string asf;
     double fps = 0.0;
+    bool keep_rest_frame = true;  // engine commands leave out a synthetic rest frame unless asked
 
     void add_to(CLI::App& command);
-    LoadOptions load_options() const { return {asf, fps}; }
+    // Also --keep-rest-frame, and the synthetic rest frame is left out by default.
+    void add_engine_options_to(CLI::App& command);
+    LoadOptions load_options() const { return {asf, fps, !keep_rest_frame}; }
 };
+
+// Options of a command that reads one or several clips (of one skeleton, for synthesis).
+struct ClipsOptions {
+    std::vector<std::string> files;
+    std::string asf;
+    double fps = 0.0;
+    bool keep_rest_frame = false;
+
+    void add_to(CLI::App& command);
+    LoadOptions load_options() const { return {asf, fps, !keep_rest_frame}; }
+};
+
+// Loads every file of `options`; on the first failure prints it and returns the error.
+Result<std::vector<Motion>> load_clips(const ClipsOptions& options);
 
 // Prints "FILE:LINE:COL: error: ..." to stderr and returns kExitBadInput.
 int report(const Error& error);
@@ -39,5 +57,10 @@ Command add_info_command(CLI::App& app);
 Command add_fk_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
 Command add_generate_walk_command(CLI::App& app);
+Command add_analyze_command(CLI::App& app);
+Command add_synth_command(CLI::App& app);
+Command add_loop_command(CLI::App& app);
+Command add_correlation_command(CLI::App& app);
+Command add_image_command(CLI::App& app);
 
 }  // namespace motex::cli

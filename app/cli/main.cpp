@@ -15,6 +15,11 @@ int run(int argc, char** argv) {
         add_fk_command(app),
         add_convert_command(app),
         add_generate_walk_command(app),
+        add_analyze_command(app),
+        add_synth_command(app),
+        add_loop_command(app),
+        add_correlation_command(app),
+        add_image_command(app),
     };
     try {
         app.parse(argc, argv);

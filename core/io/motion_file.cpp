@@ -42,9 +42,20 @@ bool has_joint_axes(const Skeleton& skeleton) {
     });
 }
 
-}  // namespace
+bool rotations_are_whole_degrees(const Motion& motion, int frame, bool root_zero) {
+    bool any = false;
+    for (const Joint& joint : motion.skeleton.joints)
+        for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+            if (!is_rotation(joint.channels[k])) continue;
+            const double v = motion.frames(frame, joint.first_column + static_cast<int>(k));
+            if (std::abs(v - std::round(v)) > 1e-9) return false;
+            if (root_zero && joint.parent < 0 && v != 0.0) return false;
+            any = true;
+        }
+    return any;
+}
 
-Result<Motion> load_motion(const std::string& path, const LoadOptions& options) {
+Result<Motion> load_any(const std::string& path, const LoadOptions& options) {
     const std::string ext = lower_extension(path);
     if (ext == ".bvh") return load_bvh(path);
     if (ext == ".amc") {
@@ -63,6 +74,22 @@ Result<Motion> load_motion(const std::string& path, const LoadOptions& options) 
     }
     if (ext == ".asf") return make_error(path, "expected a motion file; an .asf holds only a skeleton: open the .amc and pass this file with --asf");
     return make_error(path, "expected a .bvh, .amc, .gltf or .glb file (unknown extension '" + ext + "')");
+}
+
+}  // namespace
+
+bool has_synthetic_rest_frame(const Motion& motion) {
+    return motion.frame_count() >= 3 && rotations_are_whole_degrees(motion, 0, true) &&
+           !rotations_are_whole_degrees(motion, 1, false);
+}
+
+Result<Motion> load_motion(const std::string& path, const LoadOptions& options) {
+    Result<Motion> motion = load_any(path, options);
+    if (!motion || !options.drop_synthetic_rest_frame || !has_synthetic_rest_frame(*motion)) return motion;
+    FrameImage real = motion->frames.bottomRows(motion->frame_count() - 1);
+    motion->frames = std::move(real);
+    motion->warnings.push_back("frame 0 is a synthetic rest pose (as the cgspeed BVH conversions add); left out");
+    return motion;
 }
 
 Status save_motion(const Motion& motion, const std::string& path) {

@@ -8,16 +8,12 @@
 #include <string>
 
 #include "core/fk.h"
+#include "core/synth/candidates.h"
 #include "core/synth/pixel.h"
 
 namespace motex {
 
 namespace {
-
-std::size_t draw_index(std::mt19937_64& rng, std::size_t count) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    return std::min(count - 1, static_cast<std::size_t>(u * static_cast<double>(count)));
-}
 
 // Geodesic angle (radians) between the rotations of unit quaternions a and b.
 double geodesic_angle(const Quat& a, const Quat& b) {
@@ -70,10 +66,10 @@ Eigen::MatrixXi tree_steps(const Skeleton& skeleton) {
 
 std::string check_inputs(const std::vector<Texture>& inputs, const Skeleton& skeleton, const JointParams& p) {
     if (inputs.empty()) return "expected at least one input texture";
-    if (p.frames < 1 || p.frames > 10'000'000) return "expected an output length in [1, 10000000] frames";
-    if (p.neighborhood < 1 || p.neighborhood > 1000) return "expected a neighborhood in [1, 1000] frames";
-    if (!(p.epsilon >= 0.0) || !std::isfinite(p.epsilon)) return "expected epsilon >= 0";
-    if (p.top_k < 0 || p.physical_radius < 0 || p.max_run < 0) return "expected top_k, physical_radius, max_run >= 0";
+    if (std::string problem =
+            check_search_params(p.frames, p.neighborhood, p.epsilon, p.top_k, p.physical_radius, p.max_run);
+        !problem.empty())
+        return problem;
     const std::vector<TextureColumn> expected = texture_columns(skeleton, inputs.front().root_joint);
     bool long_enough = false;
     for (std::size_t c = 0; c < inputs.size(); ++c) {
@@ -107,21 +103,21 @@ public:
     MethodOutput run() {
         m_units = joint_units(m_skeleton, m_inputs.front().columns);
         m_unit_count = static_cast<int>(m_units.size());
-        stack_inputs();
+        m_in = stack_inputs(m_inputs);
+        make_rotations();
         make_weights();
-        list_candidates();
+        m_cand = list_candidates(m_in, m_n);
         m_g = gaussian_lag_weights(m_n);
-        m_max_run =
-            m_p.max_run > 0 ? m_p.max_run : std::max(1, static_cast<int>(std::lround(0.5 * m_inputs.front().fps)));
+        m_max_run = run_limit(m_p.max_run, m_inputs.front().fps);
         m_out.values.resize(m_p.frames, m_columns);
         m_out.provenance.resize(m_p.frames, m_columns);
         m_out_source.setConstant(m_p.frames, m_unit_count, -1);
         m_source.assign(static_cast<std::size_t>(m_unit_count), -1);
         m_run.assign(static_cast<std::size_t>(m_unit_count), 0);
-        const int rows = static_cast<int>(m_row_clip.size());
+        const int rows = m_in.row_count();
         m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(rows, m_unit_count));
         place_seed_block();
-        const int candidates = static_cast<int>(m_cand_row.size());
+        const int candidates = m_cand.count();
         m_E.resize(candidates, m_unit_count);
         m_D.resize(candidates, m_unit_count);
         m_wt = m_weights.transpose();
@@ -134,24 +130,9 @@ public:
     }
 
 private:
-    void stack_inputs() {
-        int rows = 0;
-        for (const Texture& t : m_inputs) {
-            m_clip_offset.push_back(rows);
-            rows += t.frame_count();
-        }
-        m_raw.resize(rows, m_columns);
-        m_row_clip.resize(static_cast<std::size_t>(rows));
-        for (std::size_t c = 0; c < m_inputs.size(); ++c) {
-            m_raw.middleRows(m_clip_offset[c], m_inputs[c].frame_count()) = m_inputs[c].values;
-            std::fill_n(m_row_clip.begin() + m_clip_offset[c], m_inputs[c].frame_count(), static_cast<int>(c));
-        }
-        m_z.resize(rows, m_columns);
-        for (int y = 0; y < m_columns; ++y) {
-            const double mean = m_raw.col(y).mean();
-            const double var = rows > 1 ? (m_raw.col(y).array() - mean).square().sum() / (rows - 1) : 0.0;
-            m_z.col(y) = (m_raw.col(y).array() - mean) * (var > 1e-24 ? 1.0 / std::sqrt(var) : 1.0);
-        }
+    // The quaternions of the rotation units for every stacked row, and each unit's spread.
+    void make_rotations() {
+        const int rows = m_in.row_count();
         // Quaternions of the rotation units, frame by frame.
         std::vector<double> frame(static_cast<std::size_t>(m_skeleton.channel_count()), 0.0);
         m_quats.assign(static_cast<std::size_t>(m_unit_count), std::vector<Quat>());
@@ -160,7 +141,7 @@ private:
         const std::vector<TextureColumn>& cols = m_inputs.front().columns;
         for (int r = 0; r < rows; ++r) {
             for (int c = 0; c < m_columns; ++c)
-                if (cols[c].motion_column >= 0) frame[cols[c].motion_column] = m_raw(r, c);
+                if (cols[c].motion_column >= 0) frame[cols[c].motion_column] = m_in.raw(r, c);
             for (int u = 0; u < m_unit_count; ++u)
                 if (m_units[u].rotation)
                     m_quats[u][r] =
@@ -193,16 +174,6 @@ private:
         m_weights = keep_top_k(joint_rv_coefficients(m_inputs, m_skeleton, m_units), m_p.top_k);
     }
 
-    void list_candidates() {
-        for (std::size_t c = 0; c < m_inputs.size(); ++c) {
-            const int frames = m_inputs[c].frame_count();
-            if (frames <= m_n) continue;
-            m_segments.push_back(
-                {static_cast<int>(m_cand_row.size()), m_clip_offset[c] + m_n, frames - m_n, static_cast<int>(c)});
-            for (int f = m_n; f < frames; ++f) m_cand_row.push_back(m_clip_offset[c] + f);
-        }
-    }
-
     // Distance of unit u between input rows a and b.
     double unit_distance(int u, int a, int b) const {
         const JointUnit& unit = m_units[u];
@@ -211,7 +182,7 @@ private:
             return angle * angle / m_spread(u);
         }
         double sum = 0.0;
-        for (int c : unit.columns) sum += (m_z(a, c) - m_z(b, c)) * (m_z(a, c) - m_z(b, c));
+        for (int c : unit.columns) sum += (m_in.z(a, c) - m_in.z(b, c)) * (m_in.z(a, c) - m_in.z(b, c));
         return sum / m_spread(u);
     }
 
@@ -226,48 +197,32 @@ private:
     }
 
     void place_seed_block() {
-        std::vector<int> starts;
-        for (std::size_t c = 0; c < m_inputs.size(); ++c)
-            for (int f = 0; f + m_n <= m_inputs[c].frame_count(); ++f) starts.push_back(m_clip_offset[c] + f);
-        const int start = starts[draw_index(m_rng, starts.size())];
+        const int start = draw_seed_start(m_rng, m_in, m_n);
         const int block = std::min(m_n, m_p.frames);
         for (int t = 0; t < block; ++t) {
-            for (int c = 0; c < m_columns; ++c) m_out.values(t, c) = m_raw(start + t, c);
+            for (int c = 0; c < m_columns; ++c) m_out.values(t, c) = m_in.raw(start + t, c);
             for (int u = 0; u < m_unit_count; ++u) set_provenance(t, u, start + t);
             record_pairs(t);
         }
         std::fill(m_run.begin(), m_run.end(), block);
         std::fill(m_source.begin(), m_source.end(), start + block - 1);
-        m_out.notes.push_back("seed block: clip " + std::to_string(m_row_clip[start]) + " frame " +
-                              std::to_string(start - m_clip_offset[m_row_clip[start]]));
+        m_out.notes.push_back("seed block: clip " + std::to_string(m_in.row_clip[start]) + " frame " +
+                              std::to_string(m_in.frame_of(start)));
     }
 
     void set_provenance(int t, int u, int row) {
         m_out_source(t, u) = row;
         for (int c : m_units[u].columns) {
-            m_out.provenance.clip(t, c) = m_row_clip[row];
-            m_out.provenance.frame(t, c) = row - m_clip_offset[m_row_clip[row]];
+            m_out.provenance.clip(t, c) = m_in.row_clip[row];
+            m_out.provenance.frame(t, c) = m_in.frame_of(row);
         }
-    }
-
-    std::pair<int, int> excluded_range(int u) const {
-        if (m_run[u] < m_max_run) return {0, 0};
-        const int continuation = m_source[u] + 1;
-        for (const auto& s : m_segments) {
-            if (s.clip != m_row_clip[m_source[u]]) continue;
-            const int lo = std::max(s.first_row, continuation - m_n + 1);
-            const int hi = std::min(s.first_row + s.length, continuation + m_n);
-            if (lo >= hi || hi - lo >= static_cast<int>(m_cand_row.size())) return {0, 0};
-            return {s.first_candidate + lo - s.first_row, s.first_candidate + hi - s.first_row};
-        }
-        return {0, 0};
     }
 
     void window_distances(int t) {
         m_E.setZero();
         for (int i = 1; i <= m_n; ++i) {
             const Eigen::MatrixXd& pairs = m_pair_ring[static_cast<std::size_t>((t - i) % m_n)];
-            for (const auto& s : m_segments)
+            for (const CandidateSegment& s : m_cand.segments)
                 m_E.middleRows(s.first_candidate, s.length) += m_g[i - 1] * pairs.middleRows(s.first_row - i, s.length);
         }
         m_D.noalias() = m_E * m_wt;
@@ -275,11 +230,11 @@ private:
 
     void synthesize_frame(int t) {
         window_distances(t);
-        const int candidates = static_cast<int>(m_cand_row.size());
+        const int candidates = m_cand.count();
         bool jumped = false;
         std::vector<int> chosen(static_cast<std::size_t>(m_unit_count));
         for (int u = 0; u < m_unit_count; ++u) {
-            const auto [ex_begin, ex_end] = excluded_range(u);
+            const auto [ex_begin, ex_end] = excluded_range(m_cand, m_in, m_source[u], m_run[u], m_max_run, m_n);
             const double* d = m_D.col(u).data();
             double best = std::numeric_limits<double>::infinity();
             for (int k = 0; k < candidates; ++k)
@@ -288,8 +243,8 @@ private:
             m_picks.clear();
             for (int k = 0; k < candidates; ++k)
                 if ((k < ex_begin || k >= ex_end) && d[k] <= threshold) m_picks.push_back(k);
-            const int row = m_cand_row[m_picks[draw_index(m_rng, m_picks.size())]];
-            const bool continues = row == m_source[u] + 1 && m_row_clip[row] == m_row_clip[m_source[u]];
+            const int row = m_cand.row[m_picks[draw_index(m_rng, m_picks.size())]];
+            const bool continues = row == m_source[u] + 1 && m_in.row_clip[row] == m_in.row_clip[m_source[u]];
             m_run[u] = continues ? m_run[u] + 1 : 1;
             jumped = jumped || !continues;
             chosen[u] = row;
@@ -308,29 +263,17 @@ private:
         const JointUnit& unit = m_units[u];
         set_provenance(t, u, row);
         if (!unit.rotation) {
-            for (int c : unit.columns) m_out.values(t, c) = m_raw(row, c);
+            for (int c : unit.columns) m_out.values(t, c) = m_in.raw(row, c);
             return;
         }
         const Joint& joint = m_skeleton.joints[unit.joint];
         const std::vector<TextureColumn>& cols = m_inputs.front().columns;
-        Vec3 hint(0.0);
-        for (int c : unit.columns) {
-            const Axis axis = channel_axis(joint.channels[cols[c].motion_column - joint.first_column]);
-            for (int k = 0; k < 3; ++k)
-                if (joint.rotation_order.axes[k] == axis) hint[k] = m_out.values(t - 1, c);
-        }
-        const Quat r = glm::conjugate(joint.axis) * m_quats[u][row] * joint.axis;
-        const Vec3 angles = quat_to_euler(joint.rotation_order, r, hint);
-        for (int c : unit.columns) {
-            const Axis axis = channel_axis(joint.channels[cols[c].motion_column - joint.first_column]);
-            for (int k = 0; k < 3; ++k)
-                if (joint.rotation_order.axes[k] == axis) m_out.values(t, c) = angles[k];
-        }
+        m_hint.assign(joint.channels.size(), 0.0);
+        for (int c : unit.columns) m_hint[cols[c].motion_column - joint.first_column] = m_out.values(t - 1, c);
+        m_angles = m_hint;
+        set_rotation_channels(joint, m_quats[u][row], m_hint, m_angles);
+        for (int c : unit.columns) m_out.values(t, c) = m_angles[cols[c].motion_column - joint.first_column];
     }
-
-    struct Segment {
-        int first_candidate = 0, first_row = 0, length = 0, clip = 0;
-    };
 
     const std::vector<Texture>& m_inputs;
     const Skeleton& m_skeleton;
@@ -341,9 +284,11 @@ private:
     int m_unit_count = 0;
     int m_max_run = 1;
     std::vector<JointUnit> m_units;
-    std::vector<int> m_clip_offset, m_row_clip, m_cand_row, m_source, m_run, m_picks;
-    std::vector<Segment> m_segments;
-    Eigen::MatrixXd m_raw, m_z, m_weights, m_wt, m_E, m_D;
+    StackedInputs m_in;
+    Candidates m_cand;
+    std::vector<int> m_source, m_run, m_picks;
+    std::vector<double> m_hint, m_angles;  // write_unit's scratch: one joint's channels
+    Eigen::MatrixXd m_weights, m_wt, m_E, m_D;
     Eigen::VectorXd m_g, m_spread;
     std::vector<std::vector<Quat>> m_quats;
     std::vector<Quat> m_mean_rotation;

@@ -9,31 +9,25 @@
 #include <utility>
 
 #include "core/analysis/correlation.h"
+#include "core/synth/candidates.h"
 
 namespace motex {
 
 namespace {
 
-constexpr int kMaxNeighborhood = 1000;
-constexpr int kMaxFrames = 10'000'000;
-// Bound on the fast path's rounding error relative to the magnitude of the terms it sums
-// (about 1e-14 for n + columns + 10 operations in double); 1e-9 leaves a wide safety factor.
-constexpr double kFastErrorScale = 1e-9;
-
-// Uniform index in [0, count) from 53 random bits: the same on every standard library.
-std::size_t draw_index(std::mt19937_64& rng, std::size_t count) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    return std::min(count - 1, static_cast<std::size_t>(u * static_cast<double>(count)));
-}
+// Bound on the double rounding error of one distance relative to the magnitude of the terms
+// it sums (about 1e-14 for n + columns + 10 operations); 1e-9 leaves a wide safety factor.
+constexpr double kDoubleErrorScale = 1e-9;
+// Unit roundoff of float: the fast path's sums run in float (half the memory traffic, twice
+// the SIMD lanes of double) and are checked against a bound built from it.
+constexpr double kFloatUnit = 0x1.0p-24;
 
 std::string check_params(const std::vector<Texture>& inputs, const PixelParams& p) {
     if (inputs.empty()) return "expected at least one input texture";
-    if (p.frames < 1 || p.frames > kMaxFrames) return "expected an output length in [1, 10000000] frames";
-    if (p.neighborhood < 1 || p.neighborhood > kMaxNeighborhood) return "expected a neighborhood in [1, 1000] frames";
-    if (!(p.epsilon >= 0.0) || !std::isfinite(p.epsilon)) return "expected epsilon >= 0";
-    if (p.top_k < 0) return "expected top_k >= 0";
-    if (p.physical_radius < 0) return "expected physical_radius >= 0";
-    if (p.max_run < 0) return "expected max_run >= 0";
+    if (std::string problem =
+            check_search_params(p.frames, p.neighborhood, p.epsilon, p.top_k, p.physical_radius, p.max_run);
+        !problem.empty())
+        return problem;
     const int columns = inputs.front().column_count();
     if (columns == 0) return "expected a texture with columns";
     bool long_enough = false;
@@ -54,7 +48,6 @@ std::string check_params(const std::vector<Texture>& inputs, const PixelParams& 
 struct Neighbours {
     Eigen::MatrixXd weights;                              // columns x columns
     std::vector<std::vector<std::pair<int, double>>> of;  // of[x]: (y, w_xy > 0), y increasing
-    long long nonzeros = 0;
 };
 
 Neighbours make_neighbours(const Eigen::MatrixXd& weights) {
@@ -63,10 +56,7 @@ Neighbours make_neighbours(const Eigen::MatrixXd& weights) {
     nb.of.resize(static_cast<std::size_t>(weights.rows()));
     for (Eigen::Index x = 0; x < weights.rows(); ++x)
         for (Eigen::Index y = 0; y < weights.cols(); ++y)
-            if (weights(x, y) > 0.0) {
-                nb.of[x].emplace_back(static_cast<int>(y), weights(x, y));
-                ++nb.nonzeros;
-            }
+            if (weights(x, y) > 0.0) nb.of[x].emplace_back(static_cast<int>(y), weights(x, y));
     return nb;
 }
 
@@ -78,9 +68,9 @@ Eigen::MatrixXd physical_weights(int columns, int radius) {
 }
 
 // The synthesis state shared by the fast path and the brute-force reference. Both make their
-// choices through choose(), from distances computed by exact_distance(): the reference for
-// every candidate, the fast path only for those its bound cannot rule out. So the two give the
-// same output bit for bit.
+// choices through choose(), from distances computed by the definition's double sums: the
+// reference for every candidate, the fast path only for those its bound cannot rule out. So
+// the two give the same output bit for bit.
 class PixelSynthesizer {
 public:
     PixelSynthesizer(const std::vector<Texture>& inputs, const PixelParams& params)
@@ -91,17 +81,17 @@ public:
           m_rng(params.seed) {}
 
     MethodOutput run() {
-        stack_inputs();
+        m_in = stack_inputs(m_inputs);
         make_weights();
-        list_candidates();
+        m_cand = list_candidates(m_in, m_n);
         m_g = gaussian_lag_weights(m_n);
-        m_max_run =
-            m_p.max_run > 0 ? m_p.max_run : std::max(1, static_cast<int>(std::lround(0.5 * m_inputs.front().fps)));
+        m_max_run = run_limit(m_p.max_run, m_inputs.front().fps);
         m_out.values.resize(m_p.frames, m_columns);
         m_out.provenance.resize(m_p.frames, m_columns);
         m_zout.resize(m_p.frames, m_columns);
         m_source.assign(static_cast<std::size_t>(m_columns), -1);
         m_run.assign(static_cast<std::size_t>(m_columns), 0);
+        m_pending.assign(static_cast<std::size_t>(m_columns), -1);
         place_seed_block();
         if (!m_p.reference) prepare_fast_path();
         for (int t = m_n; t < m_p.frames; ++t) {
@@ -110,6 +100,7 @@ public:
                 reference_frame();
             else
                 fast_frame();
+            commit_frame();
         }
         describe();
         return std::move(m_out);
@@ -117,60 +108,16 @@ public:
 
 private:
     // --- set-up -------------------------------------------------------------------------------
-    void stack_inputs() {
-        int rows = 0;
-        for (const Texture& t : m_inputs) {
-            m_clip_offset.push_back(rows);
-            rows += t.frame_count();
-        }
-        m_raw.resize(rows, m_columns);
-        m_row_clip.resize(static_cast<std::size_t>(rows));
-        for (std::size_t c = 0; c < m_inputs.size(); ++c) {
-            const Texture& t = m_inputs[c];
-            m_raw.middleRows(m_clip_offset[c], t.frame_count()) = t.values;
-            std::fill_n(m_row_clip.begin() + m_clip_offset[c], t.frame_count(), static_cast<int>(c));
-        }
-        // Unit standard deviation per column (constant columns stay as they are: distance 0).
-        m_mean = m_raw.colwise().mean();
-        m_scale.resize(m_columns);
-        m_z.resize(rows, m_columns);
-        for (int y = 0; y < m_columns; ++y) {
-            const double var = rows > 1 ? (m_raw.col(y).array() - m_mean(y)).square().sum() / (rows - 1) : 0.0;
-            m_scale(y) = var > 1e-24 ? 1.0 / std::sqrt(var) : 1.0;
-            m_z.col(y) = (m_raw.col(y).array() - m_mean(y)) * m_scale(y);
-        }
-    }
-
     void make_weights() {
         if (m_p.weighting == Weighting::Physical) {
             m_nb = make_neighbours(physical_weights(m_columns, m_p.physical_radius));
             return;
         }
-        m_rho = pearson_correlation(m_z);
-        m_nb = make_neighbours(keep_top_k(m_rho.cwiseAbs(), m_p.top_k));
-    }
-
-    // Candidate k is input row m_cand_row[k]: a frame with n frames before it in its clip.
-    void list_candidates() {
-        for (std::size_t c = 0; c < m_inputs.size(); ++c) {
-            const int frames = m_inputs[c].frame_count();
-            if (frames <= m_n) continue;
-            Segment s;
-            s.first_candidate = static_cast<int>(m_cand_row.size());
-            s.first_row = m_clip_offset[c] + m_n;
-            s.length = frames - m_n;
-            s.clip = static_cast<int>(c);
-            m_segments.push_back(s);
-            for (int f = m_n; f < frames; ++f) m_cand_row.push_back(m_clip_offset[c] + f);
-        }
+        m_nb = make_neighbours(keep_top_k(pearson_correlation(m_in.z).cwiseAbs(), m_p.top_k));
     }
 
     void place_seed_block() {
-        // Every start where n consecutive frames fit in one clip is equally likely.
-        std::vector<int> starts;
-        for (std::size_t c = 0; c < m_inputs.size(); ++c)
-            for (int f = 0; f + m_n <= m_inputs[c].frame_count(); ++f) starts.push_back(m_clip_offset[c] + f);
-        const int start = starts[draw_index(m_rng, starts.size())];
+        const int start = draw_seed_start(m_rng, m_in, m_n);
         const int block = std::min(m_n, m_p.frames);
         for (int t = 0; t < block; ++t)
             for (int x = 0; x < m_columns; ++x) copy_sample(t, x, start + t);
@@ -180,67 +127,43 @@ private:
     }
 
     void copy_sample(int t, int x, int row) {
-        m_out.values(t, x) = m_raw(row, x);
-        m_zout(t, x) = m_z(row, x);
-        m_out.provenance.clip(t, x) = m_row_clip[row];
-        m_out.provenance.frame(t, x) = row - m_clip_offset[m_row_clip[row]];
+        m_out.values(t, x) = m_in.raw(row, x);
+        m_zout(t, x) = m_in.z(row, x);
+        m_out.provenance.clip(t, x) = m_in.row_clip[row];
+        m_out.provenance.frame(t, x) = m_in.frame_of(row);
     }
 
     // --- the choice, shared by both paths -----------------------------------------------------
-
-    // Candidates [begin, end) that channel x may not take now: those within n frames of its
-    // continuation once it has copied max_run consecutive frames. Empty range otherwise.
-    std::pair<int, int> excluded_range(int x) const {
-        if (m_run[x] < m_max_run || m_source[x] < 0) return {0, 0};
-        const int continuation = m_source[x] + 1;
-        const int clip = m_row_clip[m_source[x]];
-        for (const Segment& s : m_segments) {
-            if (s.clip != clip) continue;
-            const int lo = std::max(s.first_row, continuation - m_n + 1);
-            const int hi = std::min(s.first_row + s.length, continuation + m_n);
-            if (lo >= hi) return {0, 0};
-            const int begin = s.first_candidate + (lo - s.first_row);
-            const int end = s.first_candidate + (hi - s.first_row);
-            if (end - begin >= static_cast<int>(m_cand_row.size())) return {0, 0};  // nothing else to take
-            return {begin, end};
-        }
-        return {0, 0};
+    std::pair<int, int> excluded(int x) const {
+        return excluded_range(m_cand, m_in, m_source[x], m_run[x], m_max_run, m_n);
     }
 
     // The Gaussian-weighted window distance of channel y alone (plain scan of the definition).
-    __attribute__((noinline)) double channel_distance(int y, int k) const {
-        const int row = m_cand_row[k];
+    double channel_distance(int y, int k) const {
+        const int row = m_cand.row[k];
         double sum = 0.0;
         for (int i = 1; i <= m_n; ++i) {
-            const double d = m_zout(m_t - i, y) - m_z(row - i, y);
+            const double d = m_zout(m_t - i, y) - m_in.z(row - i, y);
             sum += m_g[i - 1] * (d * d);
         }
         return sum;
     }
 
-    double cached_channel_distance(int y, int k) {
-        if (m_stamp(k, y) != m_t) {
-            m_stamp(k, y) = m_t;
-            m_cache(k, y) = channel_distance(y, k);
-        }
-        return m_cache(k, y);
-    }
-
-    // D_x for candidate k, summed over x's neighbours in increasing y.
-    __attribute__((noinline)) double exact_distance(int x, int k, bool use_cache) {
+    // D_x for candidate k as written: summed over all of x's neighbours in increasing y.
+    double reference_distance(int x, int k) const {
         double sum = 0.0;
-        for (const auto& [y, w] : m_nb.of[x])
-            sum += w * (use_cache ? cached_channel_distance(y, k) : channel_distance(y, k));
+        for (const auto& [y, w] : m_nb.of[x]) sum += w * channel_distance(y, k);
         return sum;
     }
 
     double threshold_of(double best) const { return (1.0 + m_p.epsilon) * best; }
 
-    // Draws one of `picks` (candidates within the threshold, increasing) and copies it.
+    // Draws one of `picks` (candidates within the threshold, increasing) for channel x.
     void choose(int x, const std::vector<int>& picks) {
         const int k = picks[draw_index(m_rng, picks.size())];
-        const int row = m_cand_row[k];
-        const bool continues = m_source[x] >= 0 && row == m_source[x] + 1 && m_row_clip[row] == m_row_clip[m_source[x]];
+        const int row = m_cand.row[k];
+        const bool continues =
+            m_source[x] >= 0 && row == m_source[x] + 1 && m_in.row_clip[row] == m_in.row_clip[m_source[x]];
         m_run[x] = continues ? m_run[x] + 1 : 1;
         if (!continues && m_source[x] >= 0) m_jumped = true;
         m_pending[x] = row;
@@ -255,18 +178,15 @@ private:
         m_jumped = false;
     }
 
-    void begin_frame() { m_pending.assign(static_cast<std::size_t>(m_columns), -1); }
-
     // --- reference: every candidate, the definition as written ------------------------------
     void reference_frame() {
-        begin_frame();
-        const int candidates = static_cast<int>(m_cand_row.size());
+        const int candidates = m_cand.count();
         for (int x = 0; x < m_columns; ++x) {
-            const auto [ex_begin, ex_end] = excluded_range(x);
+            const auto [ex_begin, ex_end] = excluded(x);
             m_scored.clear();
             for (int k = 0; k < candidates; ++k) {
                 if (k >= ex_begin && k < ex_end) continue;
-                m_scored.emplace_back(k, exact_distance(x, k, false));
+                m_scored.emplace_back(k, reference_distance(x, k));
             }
             double best = m_scored.front().second;
             for (const auto& sc : m_scored) best = std::min(best, sc.second);
@@ -276,99 +196,178 @@ private:
                 if (sc.second <= threshold) m_picks.push_back(sc.first);
             choose(x, m_picks);
         }
-        commit_frame();
     }
 
     // --- fast path ----------------------------------------------------------------------------
-    // Per frame: the windowed distance of every channel to every candidate at once,
-    //   E(k, y) = S(k, y) - 2 C(k, y) + A(y),
-    // with S the input's Gaussian-weighted sums of squares (precomputed), A the output
-    // window's, and C the cross term (n shifted column sums); then D = E W^T (one matrix
-    // product, or sparse sums for physical and top-k weights). D is exact up to rounding; the
-    // few candidates it cannot rule out are rescored with exact_distance(), so the choice is
-    // the reference's.
+    // Per frame, in float: the windowed distance of every varying channel y to every
+    // candidate k at once,
+    //   E(k, y) = S(k, y) + A(y) - 2 C(k, y),
+    // with S the inputs' Gaussian-weighted window sums of squares (precomputed), A the output
+    // window's and C the cross term (n shifted column sums: sliding dot products); then
+    // D = E W^T (one matrix product, or sparse sums for physical and top-k weights). A
+    // constant channel adds exactly 0 to every distance (its copies equal its input), so it
+    // is left out of both sums; a channel whose neighbours are all constant ties everywhere.
+    // |D - exact| is bounded (see margin_scale()); the candidates the bound cannot place
+    // are rescored with the double sums of the definition, so the choice is the reference's.
     void prepare_fast_path() {
-        const int candidates = static_cast<int>(m_cand_row.size());
-        m_S.setZero(candidates, m_columns);
-        for (const Segment& s : m_segments)
-            for (int i = 1; i <= m_n; ++i)
-                m_S.middleRows(s.first_candidate, s.length) +=
-                    m_g[i - 1] * m_z.middleRows(s.first_row - i, s.length).array().square().matrix();
-        m_S_max = m_S.colwise().maxCoeff();
-        m_E.resize(candidates, m_columns);
-        m_D.resize(candidates, m_columns);
+        for (int y = 0; y < m_columns; ++y)
+            if (m_in.z.col(y).maxCoeff() > m_in.z.col(y).minCoeff()) m_varying.push_back(y);
+        const int varying = static_cast<int>(m_varying.size());
+        m_slot.assign(static_cast<std::size_t>(m_columns), -1);
+        for (int j = 0; j < varying; ++j) m_slot[m_varying[j]] = j;
+        // Targets: channels with a varying neighbour (the others' distances are all 0).
+        m_target.assign(static_cast<std::size_t>(m_columns), -1);
+        m_of_varying.resize(static_cast<std::size_t>(m_columns));
+        long long nonzeros = 0;
+        int targets = 0;
+        for (int x = 0; x < m_columns; ++x) {
+            for (const auto& [y, w] : m_nb.of[x])
+                if (m_slot[y] >= 0) m_of_varying[x].emplace_back(y, w);
+            if (m_of_varying[x].empty()) continue;
+            m_target[x] = targets++;
+            nonzeros += static_cast<long long>(m_of_varying[x].size());
+        }
+        const int candidates = m_cand.count();
+        m_zf = m_in.z.cast<float>();
+        Eigen::MatrixXd s = Eigen::MatrixXd::Zero(candidates, varying);
+        for (int j = 0; j < varying; ++j)
+            for (const CandidateSegment& seg : m_cand.segments)
+                for (int i = 1; i <= m_n; ++i)
+                    s.col(j).segment(seg.first_candidate, seg.length) +=
+                        m_g[i - 1] * m_in.z.col(m_varying[j]).segment(seg.first_row - i, seg.length).array().square().matrix();
+        m_S = s.cast<float>();
+        m_S_max = s.colwise().maxCoeff().transpose();
+        m_wt.setZero(varying, targets);
+        m_w_varying.setZero(m_columns, varying);
+        for (int x = 0; x < m_columns; ++x)
+            for (const auto& [y, w] : m_of_varying[x]) {
+                if (m_target[x] >= 0) m_wt(m_slot[y], m_target[x]) = static_cast<float>(w);
+                m_w_varying(x, m_slot[y]) = w;
+            }
+        m_dense = nonzeros * 4 > static_cast<long long>(targets) * varying;
+        m_E.resize(candidates, varying);
+        m_D.resize(candidates, targets);
         m_cache.resize(candidates, m_columns);
         m_stamp.setConstant(candidates, m_columns, -1);
-        m_wt = m_nb.weights.transpose();
-        m_dense = m_nb.nonzeros * 4 > static_cast<long long>(m_columns) * m_columns;
-        m_A.resize(m_columns);
+        m_A.resize(varying);
+        m_coef.resize(m_n);
         m_margin.resize(m_columns);
+        m_error_scale = margin_scale(nonzeros > 0 ? static_cast<int>(m_dense ? varying : max_neighbours()) : 0);
+    }
+
+    int max_neighbours() const {
+        std::size_t most = 0;
+        for (const auto& of : m_of_varying) most = std::max(most, of.size());
+        return static_cast<int>(most);
+    }
+
+    // |D_fast - D| <= scale * sum_y w_xy (A_y + S_y(k)): E's float sums have n + 3 terms of
+    // magnitude at most 2 (A + S) each, D adds `terms` of them, every input is rounded to
+    // float once; a factor of 4 on top, and the double sums' own error.
+    double margin_scale(int terms) const {
+        return 4.0 * (2.0 * m_n + 2.0 * terms + 20.0) * kFloatUnit + kDoubleErrorScale;
+    }
+
+    double cached_channel_distance(int y, int k) {
+        if (m_stamp(k, y) != m_t) {
+            m_stamp(k, y) = m_t;
+            m_cache(k, y) = channel_distance(y, k);
+        }
+        return m_cache(k, y);
+    }
+
+    // reference_distance() without the constant channels' exact zeros (x + 0.0 == x): the
+    // same double, bit for bit.
+    double exact_distance(int x, int k) {
+        double sum = 0.0;
+        for (const auto& [y, w] : m_of_varying[x]) sum += w * cached_channel_distance(y, k);
+        return sum;
     }
 
     void window_distances() {
-        m_E = m_S;
-        for (int y = 0; y < m_columns; ++y) {
+        const int varying = static_cast<int>(m_varying.size());
+        for (int j = 0; j < varying; ++j) {
+            const int y = m_varying[j];
             double a = 0.0;
-            for (int i = 1; i <= m_n; ++i) a += m_g[i - 1] * m_zout(m_t - i, y) * m_zout(m_t - i, y);
-            m_A(y) = a;
-            for (const Segment& s : m_segments) {
-                auto e = m_E.col(y).segment(s.first_candidate, s.length);
-                for (int i = 1; i <= m_n; ++i)
-                    e.noalias() -=
-                        (2.0 * m_g[i - 1] * m_zout(m_t - i, y)) * m_z.col(y).segment(s.first_row - i, s.length);
-                e.array() += a;
+            for (int i = 1; i <= m_n; ++i) {
+                const double o = m_zout(m_t - i, y);
+                a += m_g[i - 1] * o * o;
+                m_coef[i - 1] = static_cast<float>(2.0 * m_g[i - 1] * o);
             }
+            m_A(j) = a;
+            const float af = static_cast<float>(a);
+            const float* z = m_zf.col(y).data();
+            for (const CandidateSegment& seg : m_cand.segments)
+                cross_window(z + seg.first_row, m_S.col(j).data() + seg.first_candidate, af,
+                             m_E.col(j).data() + seg.first_candidate, seg.length);
         }
         if (m_dense) {
             m_D.noalias() = m_E * m_wt;
         } else {
             for (int x = 0; x < m_columns; ++x) {
-                m_D.col(x).setZero();
-                for (const auto& [y, w] : m_nb.of[x]) m_D.col(x) += w * m_E.col(y);
+                if (m_target[x] < 0) continue;
+                auto d = m_D.col(m_target[x]);
+                d.setZero();
+                for (const auto& [y, w] : m_of_varying[x]) d += static_cast<float>(w) * m_E.col(m_slot[y]);
             }
         }
-        // Each E(k, y) is a sum of ~n + 3 terms bounded by A(y) + S(k, y); D adds columns more.
-        m_margin.noalias() = kFastErrorScale * (m_nb.weights * (m_A + m_S_max.transpose()));
+        m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
+    }
+
+    // e[k] = s[k] + a - sum_i coef[i-1] z[k - i]: one channel's window distances over one
+    // segment (z points at the segment's first candidate row).
+    void cross_window(const float* z, const float* s, float a, float* e, int length) const {
+        // Eigen maps: SIMD without alias checks (e never overlaps z or s).
+        Eigen::Map<Eigen::VectorXf> out(e, length);
+        out = Eigen::Map<const Eigen::VectorXf>(s, length).array() + a;
+        for (int i = 1; i <= m_n; ++i) out -= m_coef[i - 1] * Eigen::Map<const Eigen::VectorXf>(z - i, length);
     }
 
     void fast_frame() {
-        begin_frame();
         window_distances();
-        const int candidates = static_cast<int>(m_cand_row.size());
+        const int candidates = m_cand.count();
         for (int x = 0; x < m_columns; ++x) {
-            const auto [ex_begin, ex_end] = excluded_range(x);
-            const double* d = m_D.col(x).data();
-            double lowest = std::numeric_limits<double>::infinity();
-            for (int k = 0; k < candidates; ++k)
-                if ((k < ex_begin || k >= ex_end) && d[k] < lowest) lowest = d[k];
-            // |fast - exact| <= margin for every candidate (see the class comment). The exact
-            // minimum lies among the candidates within 2 margins of the fast one; then only the
-            // candidates within a margin of the threshold need their exact distance.
+            const auto [ex_begin, ex_end] = excluded(x);
+            if (m_target[x] < 0) {  // every distance is exactly 0: every candidate ties
+                m_picks.clear();
+                for (int k = 0; k < candidates; ++k)
+                    if (k < ex_begin || k >= ex_end) m_picks.push_back(k);
+                choose(x, m_picks);
+                continue;
+            }
+            const float* d = m_D.col(m_target[x]).data();
+            float lowest = std::numeric_limits<float>::infinity();
+            for (int k = 0; k < ex_begin; ++k) lowest = std::min(lowest, d[k]);
+            for (int k = ex_end; k < candidates; ++k) lowest = std::min(lowest, d[k]);
+            // |fast - exact| <= margin for every candidate. The exact minimum lies among the
+            // candidates within 2 margins of the fast one; then only the candidates within a
+            // margin of the threshold need their exact distance.
             const double margin = 2.0 * m_margin(x) + 1e-300;
+            const double near_best = lowest + 2.0 * margin;
             double best = std::numeric_limits<double>::infinity();
             for (int k = 0; k < candidates; ++k) {
-                if ((k >= ex_begin && k < ex_end) || d[k] > lowest + 2.0 * margin) continue;
-                best = std::min(best, exact_distance(x, k, true));
+                if ((k >= ex_begin && k < ex_end) || d[k] > near_best) continue;
+                best = std::min(best, exact_distance(x, k));
                 ++m_rescored;
             }
             const double threshold = threshold_of(best);
+            const double surely_in = threshold - margin, surely_out = threshold + margin;
             m_picks.clear();
             for (int k = 0; k < candidates; ++k) {
-                if ((k >= ex_begin && k < ex_end) || d[k] > threshold + margin) continue;
-                if (d[k] < threshold - margin) {
+                if ((k >= ex_begin && k < ex_end) || d[k] > surely_out) continue;
+                if (d[k] < surely_in) {
                     m_picks.push_back(k);
                     continue;
                 }
                 ++m_rescored;
-                if (exact_distance(x, k, true) <= threshold) m_picks.push_back(k);
+                if (exact_distance(x, k) <= threshold) m_picks.push_back(k);
             }
             choose(x, m_picks);
         }
-        commit_frame();
     }
 
     void describe() {
-        const int clip = m_row_clip[m_seed_start];
+        const int clip = m_in.row_clip[m_seed_start];
         m_out.notes.push_back(
             "pixel: n=" + std::to_string(m_n) + ", " +
             (m_p.weighting == Weighting::Physical
@@ -377,15 +376,11 @@ private:
             ", epsilon " + std::to_string(m_p.epsilon) + ", max run " + std::to_string(m_max_run) + " frames" +
             (m_p.reference ? ", brute-force reference" : ""));
         m_out.notes.push_back("seed block: clip " + std::to_string(clip) + " frame " +
-                              std::to_string(m_seed_start - m_clip_offset[clip]));
+                              std::to_string(m_in.frame_of(m_seed_start)));
         if (!m_p.reference && m_p.frames > m_n)
             m_out.notes.push_back("rescored per sample: " + std::to_string(static_cast<double>(m_rescored) /
                                                                            (double(m_p.frames - m_n) * m_columns)));
     }
-
-    struct Segment {
-        int first_candidate = 0, first_row = 0, length = 0, clip = 0;
-    };
 
     const std::vector<Texture>& m_inputs;
     PixelParams m_p;
@@ -398,21 +393,26 @@ private:
     bool m_jumped = false;
     long long m_rescored = 0;
 
-    std::vector<int> m_clip_offset, m_row_clip, m_cand_row;
-    std::vector<Segment> m_segments;
-    Eigen::MatrixXd m_raw, m_z, m_zout, m_rho;  // rows x columns
-    Eigen::RowVectorXd m_mean;
-    Eigen::VectorXd m_scale, m_g;
+    StackedInputs m_in;
+    Candidates m_cand;
+    Eigen::MatrixXd m_zout;  // output frames x columns, scaled like m_in.z
+    Eigen::VectorXd m_g;
     Neighbours m_nb;
     MethodOutput m_out;
     std::vector<int> m_source, m_run, m_pending, m_picks;
     std::vector<std::pair<int, double>> m_scored;
 
     // fast path
-    Eigen::MatrixXd m_S, m_E, m_D, m_cache, m_wt;
+    std::vector<int> m_varying;  // channels that vary over the inputs
+    std::vector<int> m_slot;     // column -> index in m_varying, or -1
+    std::vector<int> m_target;   // column -> column of m_D, or -1 (no varying neighbour)
+    std::vector<std::vector<std::pair<int, double>>> m_of_varying;  // m_nb.of without constant channels
+    Eigen::MatrixXf m_zf, m_S, m_E, m_D, m_wt;
+    std::vector<float> m_coef;
+    Eigen::MatrixXd m_cache, m_w_varying;
     Eigen::MatrixXi m_stamp;
-    Eigen::RowVectorXd m_S_max;
-    Eigen::VectorXd m_A, m_margin;
+    Eigen::VectorXd m_S_max, m_A, m_margin;
+    double m_error_scale = 0.0;
     bool m_dense = true;
 };
 

@@ -4,11 +4,13 @@
 #include <atomic>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/motion.h"
+#include "core/synth/cleanup.h"
 #include "core/synth/method_output.h"
 
 namespace motex {
@@ -18,6 +20,8 @@ enum class Weighting { Physical, Correlation };
 
 const char* method_name(Method m);  // "pixel", ...
 bool parse_method(const std::string& name, Method& out);
+const char* weighting_name(Weighting w);  // "physical", "correlation"
+bool parse_weighting(const std::string& name, Weighting& out);
 
 struct SynthesisSettings {
     Method method = Method::Patch;
@@ -49,12 +53,14 @@ struct SynthesisSettings {
 struct SynthesisResult {
     Motion motion;                 // the synthesized walk
     MethodOutput output;           // texture, provenance, seams
+    std::optional<CleanupReport> cleanup;  // when settings.cleanup: what the foot cleanup did
     std::map<std::string, double> timings_ms;
 };
 
-// Runs the chosen method on one or several clips of one skeleton. Fails (never throws) when
-// the clips differ in skeleton, are too short for the parameters, or have no strides where
-// the method needs them. `cancel`, when given and set, stops the run early (the app's live
+// Runs the chosen method on one or several clips of one skeleton, then (settings.cleanup)
+// the foot cleanup. The output starts where the first clip starts, facing its way. Fails
+// (never throws) when the clips differ in skeleton, are too short for the parameters, or
+// have no strides where the method needs them. `cancel`, when given and set, stops the run early (the app's live
 // preview cancels an outdated run); a cancelled run returns an error "cancelled".
 Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
                                    const std::atomic<bool>* cancel = nullptr);

@@ -13,11 +13,6 @@ namespace motex {
 
 namespace {
 
-struct PlacedStride {
-    int clip = 0;
-    Stride stride;
-};
-
 Error fail(const std::string& message) { return make_error("", message); }
 
 std::string check_boundaries(const std::vector<int>& marks, int frames, size_t clip) {
@@ -87,17 +82,8 @@ Result<std::vector<std::vector<Stride>>> clip_strides(const std::vector<Motion>&
     return out;
 }
 
-Result<MethodOutput> synthesize_tile(const Skeleton& skeleton, const std::vector<Texture>& inputs,
-                                     const std::vector<std::vector<Stride>>& strides,
-                                     const SynthesisSettings& settings) {
-    if (const std::string problem = check_textures(skeleton, inputs); !problem.empty()) return fail(problem);
-    if (settings.frames < 1 || settings.frames > kMaxSynthesisFrames)
-        return fail("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
-                    std::to_string(settings.frames));
-    if (settings.overlap < 0 || settings.overlap > kMaxOverlapFrames)
-        return fail("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
-                    std::to_string(settings.overlap));
-    if (settings.blend < 0) return fail("expected blend >= 0, got " + std::to_string(settings.blend));
+Result<std::vector<PlacedStride>> number_strides(const std::vector<Texture>& inputs,
+                                                 const std::vector<std::vector<Stride>>& strides) {
     if (strides.size() != inputs.size())
         return fail("expected strides for " + std::to_string(inputs.size()) + " clips, got " +
                     std::to_string(strides.size()));
@@ -112,6 +98,23 @@ Result<MethodOutput> synthesize_tile(const Skeleton& skeleton, const std::vector
             all.push_back({static_cast<int>(k), s});
         }
     if (all.empty()) return fail("expected at least one whole stride in the input clips");
+    return all;
+}
+
+Result<MethodOutput> synthesize_tile(const Skeleton& skeleton, const std::vector<Texture>& inputs,
+                                     const std::vector<std::vector<Stride>>& strides,
+                                     const SynthesisSettings& settings) {
+    if (const std::string problem = check_textures(skeleton, inputs); !problem.empty()) return fail(problem);
+    if (settings.frames < 1 || settings.frames > kMaxSynthesisFrames)
+        return fail("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
+                    std::to_string(settings.frames));
+    if (settings.overlap < 0 || settings.overlap > kMaxOverlapFrames)
+        return fail("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
+                    std::to_string(settings.overlap));
+    if (settings.blend < 0) return fail("expected blend >= 0, got " + std::to_string(settings.blend));
+    Result<std::vector<PlacedStride>> numbered = number_strides(inputs, strides);
+    if (!numbered) return numbered.error();
+    const std::vector<PlacedStride>& all = *numbered;
     for (int index : settings.stride_order)
         if (index < 0 || index >= static_cast<int>(all.size()))
             return fail("expected stride indices in [0, " + std::to_string(all.size()) + ") in stride_order, got " +

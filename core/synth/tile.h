@@ -20,6 +20,17 @@ namespace motex {
 Result<std::vector<std::vector<Stride>>> clip_strides(const std::vector<Motion>& clips,
                                                       const std::vector<std::vector<int>>& boundaries);
 
+// A stride with the clip it is in; strides of several clips are numbered in clip order.
+struct PlacedStride {
+    int clip = 0;
+    Stride stride;
+};
+
+// All strides of all clips in clip order (what stride_order indexes). Fails when `strides`
+// is not one list per input, a stride lies outside its clip, or there is none at all.
+Result<std::vector<PlacedStride>> number_strides(const std::vector<Texture>& inputs,
+                                                 const std::vector<std::vector<Stride>>& strides);
+
 // Tile synthesis of settings.frames frames. The strides of all clips are numbered in clip
 // order (clip 0's first, ...); they are placed in settings.stride_order (repeated when the
 // output needs more) or, when it is empty, in a seeded random order that never places the

@@ -1,7 +1,5 @@
 // The app's headless screenshot mode, end to end: motex renders one frame of its whole
 // window (3D view + ImGui) into a PNG, and we check what is in the picture.
-#include <stb_image.h>
-
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,45 +9,15 @@
 #include <memory>
 #include <string>
 
-#include "support.h"
+#include "app/app_test_support.h"
 
 using namespace motex::test;
 
 namespace {
 
-// Runs the app with `arguments`, under a virtual X server when there is no display.
-CommandResult run_app(const std::string& arguments) {
-    const char* display = std::getenv("DISPLAY");
-    const std::string prefix =
-        (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " " : "";
-#ifdef MOTEX_SANITIZED
-    // Mesa's llvmpipe leaves 112 bytes from an unloaded module at exit, which LeakSanitizer
-    // cannot attribute or suppress by name; address and UB checks stay on for the app.
-    const std::string environment = "ASAN_OPTIONS=detect_leaks=0 ";
-#else
-    const std::string environment;
-#endif
-    return run_command(environment + prefix + shell_quote(MOTEX_APP_PATH) + " " + arguments);
-}
-
-struct Image {
-    int width = 0;
-    int height = 0;
-    std::unique_ptr<unsigned char, void (*)(void*)> pixels{nullptr, stbi_image_free};
-
-    const unsigned char* at(int x, int y) const { return pixels.get() + (size_t(y) * size_t(width) + size_t(x)) * 3; }
-};
-
-Image load_png(const std::string& path) {
-    Image image;
-    int channels = 0;
-    image.pixels.reset(stbi_load(path.c_str(), &image.width, &image.height, &channels, 3));
-    return image;
-}
-
 // The skeleton's bone orange under any of the renderer's lighting: clearly red over green
 // over blue. Nothing else on screen (greys, the steel-blue UI, the red/blue axis lines) is.
-bool is_bone_colour(const unsigned char* p) {
+bool is_bone_colour(const std::array<int, 3>& p) {
     const int r = p[0], g = p[1], b = p[2];
     return r >= 80 && r - b >= 60 && r >= g + 25 && g >= b + 20;
 }
@@ -65,7 +33,7 @@ struct ColourCount {
     Region box{0, 0, 0, 0};  // bounding box of the bone pixels
 };
 
-ColourCount count_bone_pixels(const Image& image, const Region& region) {
+ColourCount count_bone_pixels(const RgbImage& image, const Region& region) {
     ColourCount c;
     for (int y = region.y0; y < region.y1; ++y)
         for (int x = region.x0; x < region.x1; ++x)
@@ -83,18 +51,18 @@ ColourCount count_bone_pixels(const Image& image, const Region& region) {
     return c;
 }
 
-double mean_luma(const Image& image, const Region& region) {
+double mean_luma(const RgbImage& image, const Region& region) {
     double sum = 0.0;
     for (int y = region.y0; y < region.y1; ++y)
         for (int x = region.x0; x < region.x1; ++x) {
-            const unsigned char* p = image.at(x, y);
+            const std::array<int, 3> p = image.at(x, y);
             sum += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
         }
     return sum / (double(region.x1 - region.x0) * double(region.y1 - region.y0));
 }
 
-// The 3D view is everything above the timeline strip (78 px at scale 1).
-constexpr int kTimelineHeight = 78;
+// The 3D view is everything above the timeline strip (112 px at scale 1).
+constexpr int kTimelineHeight = 112;
 
 }  // namespace
 
@@ -108,8 +76,8 @@ TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view",
     CHECK(r.err.find("GL error") == std::string::npos);
     CHECK(r.out.find("frame 200") != std::string::npos);
 
-    const Image image = load_png(png);
-    REQUIRE(image.pixels != nullptr);
+    const RgbImage image = load_png(png);
+    REQUIRE_FALSE(image.rgb.empty());
     CHECK(image.width == 960);
     CHECK(image.height == 600);
     // No temporary file left beside it (written atomically).
@@ -134,7 +102,7 @@ TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view",
     const double backdrop = mean_luma(image, {0, 0, 60, 60});
     CHECK(backdrop > 25.0);
     CHECK(backdrop < 90.0);
-    const unsigned char* corner = image.at(5, 5);
+    const std::array<int, 3> corner = image.at(5, 5);
     CHECK(std::abs(int(corner[0]) - int(corner[2])) < 16);  // neutral grey
     double brightest = 0.0;
     for (int y = middle.y0; y < middle.y1; y += 2)
@@ -150,8 +118,8 @@ TEST_CASE("the camera follows the walker from the first frame to the last", "[ap
                                         shell_quote(mocap("cmu-bvh/motion-viewer/07_05.bvh")));
         INFO("frame " << frame << ": " << r.out << r.err);
         REQUIRE(r.exit_code == 0);
-        const Image image = load_png(png);
-        REQUIRE(image.pixels != nullptr);
+        const RgbImage image = load_png(png);
+        REQUIRE_FALSE(image.rgb.empty());
         const int view_bottom = image.height - kTimelineHeight;
         const ColourCount figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
         CHECK(figure.bone > 500);
@@ -167,8 +135,8 @@ TEST_CASE("a hand-made figure stands upright at the requested size, Y-up or Z-up
         run_app("--screenshot " + shell_quote(png) + " --size 500x420 --frame 3 " + shell_quote(data(file)));
     INFO(file << ": " << r.out << r.err);
     REQUIRE(r.exit_code == 0);
-    const Image image = load_png(png);
-    REQUIRE(image.pixels != nullptr);
+    const RgbImage image = load_png(png);
+    REQUIRE_FALSE(image.rgb.empty());
     CHECK(image.width == 500);
     CHECK(image.height == 420);
     const int view_bottom = image.height - kTimelineHeight;

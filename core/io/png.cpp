@@ -1,19 +1,20 @@
-#include "app/png_file.h"
+#include "core/io/png.h"
 
 #include <stb_image_write.h>
 
 #include "core/io/atomic_file.h"
 
-namespace motex::app {
+namespace motex {
 
 namespace {
 void append_bytes(void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
 }
 }  // namespace
 
 Status write_png(const std::string& path, const std::vector<std::uint8_t>& rgba, int width, int height) {
-    if (width <= 0 || height <= 0 || rgba.size() != size_t(width) * size_t(height) * 4)
+    if (width <= 0 || height <= 0 ||
+        rgba.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4)
         return make_error(path, "expected " + std::to_string(width) + "x" + std::to_string(height) +
                                     " RGBA pixels for the PNG, got " + std::to_string(rgba.size()) + " bytes");
     std::string png;
@@ -23,4 +24,4 @@ Status write_png(const std::string& path, const std::vector<std::uint8_t>& rgba,
     return write_file_atomic(path, png);
 }
 
-}  // namespace motex::app
+}  // namespace motex

@@ -1,0 +1,194 @@
+// `motex-cli synth`: grow a new walk from one or several clips with one of the five methods.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/quality.h"
+#include "core/analysis/metrics_json.h"
+#include "core/io/atomic_file.h"
+#include "core/io/frame_list.h"
+#include "core/synth/patch.h"
+#include "core/synth/settings_json.h"
+#include "core/synth/synthesis.h"
+
+namespace motex::cli {
+
+namespace {
+
+struct SynthOptions {
+    ClipsOptions clips;
+    SynthesisSettings settings;
+    std::string method = "patch";
+    std::string weighting = "correlation";
+    double seconds = 0.0;
+    std::string stride_order;
+    std::string pca_coefficients;
+    std::vector<std::string> boundaries;
+    std::string output;
+    std::string report;
+};
+
+Result<std::vector<double>> parse_numbers(const std::string& text, const std::string& flag) {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string item = text.substr(start, end - start);
+        char* stop = nullptr;
+        const double value = std::strtod(item.c_str(), &stop);
+        if (item.empty() || stop != item.c_str() + item.size() || !std::isfinite(value))
+            return Error{"", 0, static_cast<int>(start) + 1,
+                         "expected a comma-separated list of numbers after " + flag + ", got '" + item + "'"};
+        out.push_back(value);
+        start = end + 1;
+    }
+    return out;
+}
+
+Result<std::vector<int>> parse_indices(const std::string& text, const std::string& flag) {
+    // Stride indices are frame-list shaped ("0,2,1", "0-3"); the bound is applied by the method.
+    Result<std::vector<int>> list = parse_frame_list(text, kMaxSynthesisFrames);
+    if (!list) return Error{"", 0, list.error().column, flag + ": " + list.error().message};
+    return list;
+}
+
+// Turns the string flags into settings; the clips are needed for --seconds and --boundaries.
+Result<SynthesisSettings> resolve_settings(const SynthOptions& options, const std::vector<Motion>& clips) {
+    SynthesisSettings s = options.settings;
+    if (!parse_method(options.method, s.method))
+        return Error{"", 0, 0, "expected --method pixel, patch, tile, pca or joint, got '" + options.method + "'"};
+    if (!parse_weighting(options.weighting, s.weighting))
+        return Error{"", 0, 0, "expected --weighting physical or correlation, got '" + options.weighting + "'"};
+    if (options.seconds > 0.0) s.frames = static_cast<int>(std::lround(options.seconds * clips.front().fps));
+    if (!options.stride_order.empty()) {
+        Result<std::vector<int>> order = parse_indices(options.stride_order, "--strides");
+        if (!order) return order.error();
+        s.stride_order = *order;
+    }
+    if (!options.pca_coefficients.empty()) {
+        Result<std::vector<double>> coefficients = parse_numbers(options.pca_coefficients, "--pca-coeffs");
+        if (!coefficients) return coefficients.error();
+        s.pca_coefficients = *coefficients;
+    }
+    if (!options.boundaries.empty() && options.boundaries.size() != clips.size())
+        return Error{"", 0, 0, fmt::format("expected one --boundaries list per clip ({}), got {}", clips.size(),
+                                           options.boundaries.size())};
+    for (std::size_t c = 0; c < options.boundaries.size(); ++c) {
+        Result<std::vector<int>> frames = parse_frame_list(options.boundaries[c], clips[c].frame_count());
+        if (!frames) return Error{options.clips.files[c], 0, 0, "--boundaries: " + frames.error().message};
+        s.boundaries.push_back(*frames);
+    }
+    return s;
+}
+
+nlohmann::json synth_report(const SynthOptions& options, const SynthesisSettings& settings,
+                            const std::vector<Motion>& clips, const SynthesisResult& result,
+                            const MotionMetrics& output, std::map<std::string, double> timings) {
+    nlohmann::json inputs = nlohmann::json::array();
+    for (std::size_t c = 0; c < clips.size(); ++c) {
+        const MotionMetrics metrics = compute_metrics(clips[c]);
+        timings["metrics_ms"] += metrics.elapsed_ms;
+        inputs.push_back({{"file", options.clips.files[c]}, {"metrics", metrics_json(metrics)}});
+    }
+    timings["metrics_ms"] += output.elapsed_ms;
+    nlohmann::json report = {
+        {"parameters", settings_json(settings)},
+        {"inputs", inputs},
+        {"output", {{"file", options.output}, {"frames", result.motion.frame_count()}, {"metrics", metrics_json(output)}}},
+        {"notes", result.output.notes},
+        {"timings_ms", timings},
+    };
+    if (result.cleanup) report["cleanup"] = cleanup_json(*result.cleanup);
+    return report;
+}
+
+int run_synth(const SynthOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    Result<std::vector<Motion>> clips = load_clips(options.clips);
+    if (!clips) return report(clips.error());
+    Result<SynthesisSettings> settings = resolve_settings(options, *clips);
+    if (!settings) {
+        std::fprintf(stderr, "motex-cli synth: %s\n", settings.error().to_string().c_str());
+        return kExitBadUsage;
+    }
+    for (std::size_t c = 0; c < clips->size(); ++c)
+        for (const std::string& warning : (*clips)[c].warnings)
+            fmt::print("{}: warning: {}\n", options.clips.files[c], warning);
+    const auto loaded = std::chrono::steady_clock::now();
+    Result<SynthesisResult> result = synthesize(*clips, *settings);
+    if (!result) {
+        std::fprintf(stderr, "motex-cli synth: error: %s\n", result.error().to_string().c_str());
+        return kExitBadInput;
+    }
+    if (Status saved = save_motion(result->motion, options.output); !saved) return report(saved.error());
+    std::map<std::string, double> timings = result->timings_ms;
+    timings["load_ms"] = std::chrono::duration<double, std::milli>(loaded - start).count();
+    fmt::print("wrote {}: {} frames ({:.2f} s) by {} from {} clip(s) in {:.1f} ms\n", options.output,
+               result->motion.frame_count(), result->motion.duration(), method_name(settings->method), clips->size(),
+               timings["method_ms"]);
+    for (const std::string& note : result->output.notes) fmt::print("  {}\n", note);
+    const MotionMetrics metrics = output_metrics(*clips, *result);
+    print_quality(metrics);
+    if (result->cleanup)
+        fmt::print("  cleanup     skate {:.4f} -> {:.4f}, sliding {:.3f} -> {:.3f} mm/frame\n",
+                   result->cleanup->before.ratio, result->cleanup->after.ratio, result->cleanup->before.sliding_mm,
+                   result->cleanup->after.sliding_mm);
+    if (!options.report.empty()) {
+        const nlohmann::json json = synth_report(options, *settings, *clips, *result, metrics, timings);
+        if (Status saved = write_file_atomic(options.report, json.dump(2) + "\n"); !saved) return report(saved.error());
+        fmt::print("wrote {}\n", options.report);
+    }
+    return kExitOk;
+}
+
+void add_method_options(CLI::App& command, SynthOptions& o) {
+    SynthesisSettings& s = o.settings;
+    command.add_option("--method", o.method, "pixel, patch, tile, pca or joint (default patch)");
+    command.add_option("--frames", s.frames, "Output length in frames (default 1200)")
+        ->check(CLI::Range(1, kMaxSynthesisFrames));
+    command.add_option("--seconds", o.seconds, "Output length in seconds (instead of --frames)")
+        ->check(CLI::PositiveNumber);
+    command.add_option("--seed", s.seed, "Random seed (default 1): same seed and parameters, same output");
+    command.add_option("--neighborhood", s.neighborhood, "pixel/joint: previous frames compared (default 20)")
+        ->check(CLI::Range(1, 1000));
+    command.add_option("--weighting", o.weighting, "pixel/joint: physical or correlation (default correlation)");
+    command.add_option("--top-k", s.top_k, "correlation weighting: only the k most correlated channels (0 = all)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--physical-radius", s.physical_radius, "physical weighting: columns on each side (default 2)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--epsilon", s.epsilon, "draw among matches within (1 + eps) of the best (default 0.1)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_flag("--reference", s.reference, "pixel: brute-force scan (same output, slow; for checking)");
+    command.add_option("--overlap", s.overlap, "patch/tile/pca: frames of overlap cut by the seam (default 20)")
+        ->check(CLI::Range(1, kMaxOverlapFrames));
+    command.add_option("--min-jump", s.min_jump, "patch: frames a clip must jump when matching itself (default 60)")
+        ->check(CLI::NonNegativeNumber);
+    command.add_option("--patch-frames", s.patch_frames, "patch: frames copied per patch (default 120)")
+        ->check(CLI::Range(1, kMaxSynthesisFrames));
+    command.add_option("--blend", s.blend, "frames blended around each joint's cut (default 4)")
+        ->check(CLI::Range(0, kMaxOverlapFrames));
+    command.add_option("--strides", o.stride_order, "tile: stride order, e.g. 0,2,1,3 (default: random, no repeats)");
+    command.add_option("--pca-coeffs", o.pca_coefficients, "pca: coefficients in sigma, e.g. 1,-0.5 (default: random)");
+    command.add_option("--boundaries", o.boundaries,
+                       "Stride boundaries (right touchdowns) of each clip, e.g. 12,130,250; once per clip");
+    command.add_flag("--cleanup", s.cleanup, "Lock planted feet with leg IK afterwards");
+}
+
+}  // namespace
+
+Command add_synth_command(CLI::App& app) {
+    auto options = std::make_shared<SynthOptions>();
+    CLI::App* command = app.add_subcommand("synth", "Synthesize a new walk from clips of one skeleton");
+    options->clips.add_to(*command);
+    add_method_options(*command, *options);
+    command->add_option("-o,--output", options->output, "Output: .bvh, .gltf or .glb")->required();
+    command->add_option("--report", options->report,
+                        "JSON report: parameters, metrics of the inputs and the output, timings");
+    return {command, [options]() { return run_synth(*options); }};
+}
+
+}  // namespace motex::cli

@@ -1,0 +1,32 @@
+#include "app/model/document_state.h"
+
+#include <filesystem>
+
+namespace motex::app {
+
+int DocumentState::find_clip(const std::string& path) const {
+    for (size_t i = 0; i < clips.size(); ++i)
+        if (clips[i].path == path) return int(i);
+    return -1;
+}
+
+bool operator==(const SynthesisSettings& a, const SynthesisSettings& b) {
+    return a.method == b.method && a.frames == b.frames && a.seed == b.seed && a.neighborhood == b.neighborhood &&
+           a.weighting == b.weighting && a.top_k == b.top_k && a.physical_radius == b.physical_radius &&
+           a.epsilon == b.epsilon && a.reference == b.reference && a.overlap == b.overlap && a.min_jump == b.min_jump &&
+           a.patch_frames == b.patch_frames && a.blend == b.blend && a.stride_order == b.stride_order &&
+           a.pca_coefficients == b.pca_coefficients && a.boundaries == b.boundaries && a.cleanup == b.cleanup;
+}
+
+bool operator==(const DocumentState& a, const DocumentState& b) {
+    return a.clips == b.clips && a.current == b.current && a.in_place == b.in_place && a.synthesis == b.synthesis;
+}
+
+std::string normalized_path(const std::string& path) {
+    if (path.empty()) return path;
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    return (ec ? std::filesystem::path(path) : absolute).lexically_normal().string();
+}
+
+}  // namespace motex::app

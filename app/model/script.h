@@ -1,0 +1,52 @@
+#pragma once
+// `motex --script FILE`: lines of UI commands run through the same Editor the panels use.
+//   open PATH | open-project PATH | save-project PATH | export PATH      (.bvh .gltf .glb)
+//   add-mark F | remove-mark F | move-mark FROM TO | detect-marks | trim FIRST LAST
+//   in-place on|off | set PARAM VALUE | undo | redo
+//   frame N | screenshot PATH [--frame N]
+//   assert-marks F1,F2,... (or "none") | assert-clean | assert-dirty
+//   crash                         (testing: the process is killed on the spot, no clean-up)
+// One command per line; blank lines and lines starting with # are skipped; a word with spaces
+// goes in double quotes. Relative paths are relative to the working folder.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/model/editor.h"
+#include "core/error.h"
+
+namespace motex::app {
+
+struct ScriptLine {
+    int line = 0;                    // 1-based line in the script file
+    std::vector<std::string> words;  // the command, then its arguments
+};
+
+// Splits the script into commands. Fails only on an unterminated quote or a NUL byte.
+Result<std::vector<ScriptLine>> parse_script(std::string_view text, const std::string& file);
+
+// What a script needs beyond the Editor: the window (frames, pictures) and the process.
+class ScriptHost {
+public:
+    virtual ~ScriptHost() = default;
+    // Shows frame `frame` of the current clip (already checked to be inside it).
+    virtual Status show_frame(int frame) = 0;
+    // Renders the window to a PNG at `path`, at `frame` when given.
+    virtual Status screenshot(const std::string& path, std::optional<int> frame) = 0;
+    // After every line (the app refreshes its view and ticks the autosave here).
+    virtual void after_line(const ScriptLine& line) = 0;
+    // Ends the process without any clean-up, as a crash would.
+    virtual void crash() = 0;
+};
+
+// Runs every line in order and stops at the first failure, an Error naming the script file
+// and line ("walk.script:4: error: add-mark: expected a frame between 0 and 342, got 400").
+// `log` receives one line per file written.
+Status run_script(const std::vector<ScriptLine>& lines, const std::string& file, Editor& editor, ScriptHost& host,
+                  std::string& log);
+
+// "12,130,250" for marks, "none" when empty (the format assert-marks takes).
+std::string marks_text(const std::vector<int>& marks);
+
+}  // namespace motex::app

@@ -1,0 +1,116 @@
+// `motex --script FILE`: the UI commands of app/model/script.h run through the app's own
+// Editor in a hidden window, so screenshots show exactly what the panels would.
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+
+#include "app/headless_stage.h"
+#include "app/model/autosave.h"
+#include "app/model/script.h"
+#include "app/runners.h"
+#include "core/io/text_scanner.h"
+
+namespace motex::app {
+
+namespace {
+
+constexpr size_t kMaxScriptBytes = size_t(16) << 20;
+
+int fail(const Error& error) {
+    std::fprintf(stderr, "motex: %s\n", error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
+    return 1;
+}
+
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+class WindowScriptHost final : public ScriptHost {
+public:
+    WindowScriptHost(HeadlessStage& stage, Autosave& autosave) : m_stage(stage), m_autosave(autosave) {}
+
+    Status show_frame(int frame) override {
+        m_stage.app->sync_document(false);
+        m_stage.app->playback().seek(frame);
+        return Ok{};
+    }
+    Status screenshot(const std::string& path, std::optional<int> frame) override {
+        m_stage.app->sync_document(false);
+        if (frame) m_stage.app->playback().seek(*frame);
+        return write_screenshot(m_stage, path);
+    }
+    void after_line(const ScriptLine& line) override {
+        (void)line;
+        m_stage.app->sync_document(false);
+        tick_autosave();
+    }
+    void crash() override {
+        tick_autosave();
+        std::fflush(nullptr);
+        // A real kill: no destructors, no clean-exit removal of the autosave.
+        std::raise(SIGKILL);
+    }
+    void tick_autosave() {
+        const Editor& editor = m_stage.app->editor();
+        if (Status saved = m_autosave.update(editor.state(), editor.revision(), editor.is_clean(), editor.project_path(),
+                                             now_seconds());
+            !saved)
+            std::fprintf(stderr, "motex: warning: autosave failed: %s\n", saved.error().to_string().c_str());
+    }
+
+private:
+    HeadlessStage& m_stage;
+    Autosave& m_autosave;
+};
+
+// Takes over the autosave of a session that did not exit cleanly; a note when there is none.
+Status recover_autosave(Editor& editor, const std::string& path, bool& recovered_any) {
+    Result<std::optional<ProjectFile>> found = find_recovery(path);
+    if (!found) return found.error();
+    if (!found->has_value()) {
+        std::fprintf(stderr, "motex: note: no autosave to recover at %s\n", path.c_str());
+        return Ok{};
+    }
+    if (Status recovered = editor.recover(**found); !recovered) return recovered;
+    recovered_any = true;
+    std::printf("recovered %zu clip(s) from %s\n", (*found)->state.clips.size(), path.c_str());
+    return Ok{};
+}
+
+}  // namespace
+
+int run_script_mode(const AppOptions& options) {
+    const std::string& script_path = *options.script;
+    std::string text;
+    if (Status read = read_text_file(script_path, text, kMaxScriptBytes); !read) return fail(read.error());
+    Result<std::vector<ScriptLine>> lines = parse_script(text, script_path);
+    if (!lines) return fail(lines.error());
+
+    Editor editor;
+    const std::string autosave_path = default_autosave_path();
+    bool recovered_any = false;
+    if (options.recover)
+        if (Status recovered = recover_autosave(editor, autosave_path, recovered_any); !recovered)
+            return fail(recovered.error());
+    if (!options.file.empty())
+        if (Status opened = is_project_path(options.file) ? editor.open_project(options.file) : editor.open_clip(options.file);
+            !opened)
+            return fail(opened.error());
+
+    Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
+    if (!stage) return fail(stage.error());
+    Autosave autosave(autosave_path, options.autosave_interval);
+    if (recovered_any) autosave.claim();
+    WindowScriptHost host(*stage, autosave);
+
+    std::string log;
+    const Status ran = run_script(*lines, script_path, stage->app->editor(), host, log);
+    std::fputs(log.c_str(), stdout);
+    // Reaching here is a clean exit (a crash never does): nothing of ours is left to recover.
+    autosave.remove_own();
+    if (!ran) return fail(ran.error());
+    std::printf("ran %zu line(s) of %s\n", lines->size(), script_path.c_str());
+    return 0;
+}
+
+}  // namespace motex::app

@@ -1,0 +1,97 @@
+#include "core/synth/candidates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace motex {
+
+namespace {
+constexpr int kMaxNeighborhood = 1000;
+constexpr int kMaxFrames = 10'000'000;
+}  // namespace
+
+std::size_t draw_index(std::mt19937_64& rng, std::size_t count) {
+    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+    return std::min(count - 1, static_cast<std::size_t>(u * static_cast<double>(count)));
+}
+
+StackedInputs stack_inputs(const std::vector<Texture>& inputs) {
+    StackedInputs s;
+    const int columns = inputs.empty() ? 0 : inputs.front().column_count();
+    int rows = 0;
+    for (const Texture& t : inputs) {
+        s.clip_offset.push_back(rows);
+        rows += t.frame_count();
+    }
+    s.raw.resize(rows, columns);
+    s.row_clip.resize(static_cast<std::size_t>(rows));
+    for (std::size_t c = 0; c < inputs.size(); ++c) {
+        const Texture& t = inputs[c];
+        s.raw.middleRows(s.clip_offset[c], t.frame_count()) = t.values;
+        std::fill_n(s.row_clip.begin() + s.clip_offset[c], t.frame_count(), static_cast<int>(c));
+    }
+    s.mean = s.raw.colwise().mean();
+    s.scale.resize(columns);
+    s.z.resize(rows, columns);
+    for (int y = 0; y < columns; ++y) {
+        const double var = rows > 1 ? (s.raw.col(y).array() - s.mean(y)).square().sum() / (rows - 1) : 0.0;
+        s.scale(y) = var > 1e-24 ? 1.0 / std::sqrt(var) : 1.0;
+        s.z.col(y) = (s.raw.col(y).array() - s.mean(y)) * s.scale(y);
+    }
+    return s;
+}
+
+Candidates list_candidates(const StackedInputs& stacked, int neighborhood) {
+    Candidates c;
+    for (std::size_t clip = 0; clip < stacked.clip_offset.size(); ++clip) {
+        const int first = stacked.clip_offset[clip];
+        const int end = clip + 1 < stacked.clip_offset.size() ? stacked.clip_offset[clip + 1] : stacked.row_count();
+        const int frames = end - first;
+        if (frames <= neighborhood) continue;
+        c.segments.push_back({c.count(), first + neighborhood, frames - neighborhood, static_cast<int>(clip)});
+        for (int f = neighborhood; f < frames; ++f) c.row.push_back(first + f);
+    }
+    return c;
+}
+
+int draw_seed_start(std::mt19937_64& rng, const StackedInputs& stacked, int block) {
+    std::vector<int> starts;
+    for (std::size_t clip = 0; clip < stacked.clip_offset.size(); ++clip) {
+        const int first = stacked.clip_offset[clip];
+        const int end = clip + 1 < stacked.clip_offset.size() ? stacked.clip_offset[clip + 1] : stacked.row_count();
+        for (int r = first; r + block <= end; ++r) starts.push_back(r);
+    }
+    return starts[draw_index(rng, starts.size())];
+}
+
+int run_limit(int max_run, double fps) {
+    return max_run > 0 ? max_run : std::max(1, static_cast<int>(std::lround(0.5 * fps)));
+}
+
+std::pair<int, int> excluded_range(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
+                                   int max_run, int neighborhood) {
+    if (run < max_run || source < 0) return {0, 0};
+    const int continuation = source + 1;
+    const int clip = stacked.row_clip[source];
+    for (const CandidateSegment& s : candidates.segments) {
+        if (s.clip != clip) continue;
+        const int lo = std::max(s.first_row, continuation - neighborhood + 1);
+        const int hi = std::min(s.first_row + s.length, continuation + neighborhood);
+        if (lo >= hi || hi - lo >= candidates.count()) return {0, 0};  // nothing else to take
+        return {s.first_candidate + (lo - s.first_row), s.first_candidate + (hi - s.first_row)};
+    }
+    return {0, 0};
+}
+
+std::string check_search_params(int frames, int neighborhood, double epsilon, int top_k, int physical_radius,
+                                int max_run) {
+    if (frames < 1 || frames > kMaxFrames) return "expected an output length in [1, 10000000] frames";
+    if (neighborhood < 1 || neighborhood > kMaxNeighborhood) return "expected a neighborhood in [1, 1000] frames";
+    if (!(epsilon >= 0.0) || !std::isfinite(epsilon)) return "expected epsilon >= 0";
+    if (top_k < 0) return "expected top_k >= 0";
+    if (physical_radius < 0) return "expected physical_radius >= 0";
+    if (max_run < 0) return "expected max_run >= 0";
+    return {};
+}
+
+}  // namespace motex

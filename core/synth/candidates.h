@@ -1,0 +1,73 @@
+#pragma once
+// What the per-sample searches of the pixel method (core/synth/pixel.h) and the joint method
+// (core/synth/joint.h) share: the inputs stacked into one frame list, the candidate frames
+// (input frames with a whole neighbourhood before them in their own clip), the seeded draws,
+// and the run limit that keeps a channel from replaying the input verbatim.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/synth/texture.h"
+
+namespace motex {
+
+// Uniform index in [0, count) from 53 random bits: the same on every standard library.
+// count must be > 0.
+std::size_t draw_index(std::mt19937_64& rng, std::size_t count);
+
+// The input clips one after another: stacked row r is frame r - clip_offset[row_clip[r]] of
+// clip row_clip[r].
+struct StackedInputs {
+    std::vector<int> clip_offset;  // first stacked row of each clip
+    std::vector<int> row_clip;     // clip of each stacked row
+    Eigen::MatrixXd raw;           // rows x columns: the texture values
+    Eigen::MatrixXd z;             // rows x columns: each column scaled to unit standard deviation
+    Eigen::RowVectorXd mean;       // per column, over all rows
+    Eigen::VectorXd scale;         // per column: 1 / standard deviation (1 for a constant column)
+
+    int row_count() const { return static_cast<int>(row_clip.size()); }
+    int frame_of(int row) const { return row - clip_offset[static_cast<std::size_t>(row_clip[row])]; }
+};
+
+// Stacks `inputs` (same column count, not checked here). A constant column keeps scale 1, so
+// its scaled values are all equal and every distance in it is exactly 0.
+StackedInputs stack_inputs(const std::vector<Texture>& inputs);
+
+// A run of consecutive candidates from one clip: candidate first_candidate + j is stacked
+// row first_row + j.
+struct CandidateSegment {
+    int first_candidate = 0, first_row = 0, length = 0, clip = 0;
+};
+
+// The frames a search may copy: every frame with `neighborhood` frames before it in its clip.
+struct Candidates {
+    std::vector<int> row;                   // stacked row of candidate k, increasing
+    std::vector<CandidateSegment> segments;  // one per clip longer than the neighbourhood
+    int count() const { return static_cast<int>(row.size()); }
+};
+Candidates list_candidates(const StackedInputs& stacked, int neighborhood);
+
+// The stacked row where the seed block starts: every start where `block` consecutive frames
+// fit in one clip is equally likely (one draw from rng). Some clip must be >= block frames.
+int draw_seed_start(std::mt19937_64& rng, const StackedInputs& stacked, int block);
+
+// The run limit: max_run when > 0, else half a second at `fps` (at least one frame).
+int run_limit(int max_run, double fps);
+
+// Candidates [begin, end) a channel (or unit) may not take now: once it has copied
+// `max_run` consecutive frames ending at stacked row `source`, those within `neighborhood`
+// frames of its continuation. {0, 0} when the run is shorter, source < 0, or nothing else
+// would be left to take.
+std::pair<int, int> excluded_range(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
+                                   int max_run, int neighborhood);
+
+// The checks both methods make on their common parameters: empty when they are in range,
+// else the problem ("expected ...").
+std::string check_search_params(int frames, int neighborhood, double epsilon, int top_k, int physical_radius,
+                                int max_run);
+
+}  // namespace motex

@@ -1,0 +1,136 @@
+#include "core/synth/synthesis.h"
+
+#include <chrono>
+#include <utility>
+
+#include "core/synth/joint.h"
+#include "core/synth/patch.h"
+#include "core/synth/pca.h"
+#include "core/synth/pixel.h"
+#include "core/synth/tile.h"
+
+namespace motex {
+
+namespace {
+
+constexpr const char* kMethodNames[] = {"pixel", "patch", "tile", "pca", "joint"};
+
+class StageClock {
+public:
+    explicit StageClock(std::map<std::string, double>& timings) : m_timings(timings) {}
+    void lap(const std::string& stage) {
+        const auto now = std::chrono::steady_clock::now();
+        m_timings[stage] = std::chrono::duration<double, std::milli>(now - m_last).count();
+        m_last = now;
+    }
+
+private:
+    std::map<std::string, double>& m_timings;
+    std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
+};
+
+Error synthesis_error(const std::string& message) { return Error{"", 0, 0, message}; }
+
+bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
+
+// Clips must be searchable together and long enough to hold one neighbourhood or overlap.
+std::string check_clips(const std::vector<Motion>& clips) {
+    if (clips.empty()) return "expected at least one clip";
+    std::vector<const Motion*> pointers;
+    for (const Motion& clip : clips) {
+        if (clip.frame_count() < 2) return "expected clips of at least 2 frames";
+        if (clip.skeleton.joint_count() == 0) return "expected clips with joints";
+        pointers.push_back(&clip);
+    }
+    return check_same_skeleton(pointers);
+}
+
+// Strides only for the methods built on them.
+Result<std::vector<std::vector<Stride>>> strides_for(const std::vector<Motion>& clips,
+                                                     const SynthesisSettings& settings) {
+    if (settings.method != Method::Tile && settings.method != Method::Pca) return std::vector<std::vector<Stride>>{};
+    return clip_strides(clips, settings.boundaries);
+}
+
+Result<MethodOutput> run_method(const std::vector<Motion>& clips, const std::vector<Texture>& textures,
+                                const std::vector<std::vector<Stride>>& strides, const SynthesisSettings& settings) {
+    const Skeleton& skeleton = clips.front().skeleton;
+    switch (settings.method) {
+        case Method::Pixel: return synthesize_pixel(textures, pixel_params(settings));
+        case Method::Patch: return synthesize_patch(skeleton, textures, settings);
+        case Method::Tile: return synthesize_tile(skeleton, textures, strides, settings);
+        case Method::Pca: return synthesize_pca(skeleton, textures, strides, settings);
+        case Method::Joint: return synthesize_joint(textures, skeleton, joint_params(settings));
+    }
+    return synthesis_error("expected a method");
+}
+
+Texture output_texture(const Texture& first_input, TextureMatrix values) {
+    Texture out;
+    out.values = std::move(values);
+    out.columns = first_input.columns;
+    out.fps = first_input.fps;
+    out.root_joint = first_input.root_joint;
+    out.start_position = first_input.start_position;
+    out.start_heading = first_input.start_heading;
+    return out;
+}
+
+}  // namespace
+
+const char* method_name(Method m) { return kMethodNames[static_cast<int>(m)]; }
+
+bool parse_method(const std::string& name, Method& out) {
+    for (int i = 0; i < static_cast<int>(std::size(kMethodNames)); ++i)
+        if (name == kMethodNames[i]) {
+            out = static_cast<Method>(i);
+            return true;
+        }
+    return false;
+}
+
+const char* weighting_name(Weighting w) { return w == Weighting::Physical ? "physical" : "correlation"; }
+
+bool parse_weighting(const std::string& name, Weighting& out) {
+    if (name == "physical")
+        out = Weighting::Physical;
+    else if (name == "correlation")
+        out = Weighting::Correlation;
+    else
+        return false;
+    return true;
+}
+
+Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
+                                   const std::atomic<bool>* cancel) {
+    if (const std::string problem = check_clips(clips); !problem.empty()) return synthesis_error(problem);
+    SynthesisResult result;
+    StageClock clock(result.timings_ms);
+
+    Result<std::vector<std::vector<Stride>>> strides = strides_for(clips, settings);
+    if (!strides) return strides.error();
+    std::vector<Texture> textures;
+    textures.reserve(clips.size());
+    for (const Motion& clip : clips) textures.push_back(make_texture(clip));
+    clock.lap("analysis_ms");
+    if (cancelled(cancel)) return synthesis_error("cancelled");
+
+    Result<MethodOutput> output = run_method(clips, textures, *strides, settings);
+    if (!output) return output.error();
+    clock.lap("method_ms");
+    if (cancelled(cancel)) return synthesis_error("cancelled");
+
+    result.motion = make_motion(output_texture(textures.front(), output->values), clips.front());
+    result.output = std::move(*output);
+    clock.lap("decode_ms");
+
+    if (settings.cleanup) {
+        Result<CleanupReport> report = cleanup_feet(result.motion);
+        if (!report) return report.error();
+        result.cleanup = std::move(*report);
+        clock.lap("cleanup_ms");
+    }
+    return result;
+}
+
+}  // namespace motex

@@ -208,23 +208,50 @@ double pooled_reference_p99(const std::vector<const Motion*>& inputs) {
 
 }  // namespace
 
+namespace {
+
+struct SkateInputs {
+    bool valid = false;
+    int frames = 0;
+    FootSteps left, right;
+};
+
+SkateInputs skate_inputs(const Motion& motion, const PoseTrack& poses, const Feet& feet) {
+    SkateInputs in;
+    in.frames = std::min(motion.frame_count(), poses.frame_count());
+    if (in.frames < 2 || !(motion.unit.metres_per_unit > 0.0) || !(motion.fps > 0.0) || !std::isfinite(motion.fps))
+        return in;
+    const double ground = estimate_ground_height(motion, poses, feet);
+    in.left = foot_steps(motion, poses, feet.left, in.frames, ground);
+    in.right = foot_steps(motion, poses, feet.right, in.frames, ground);
+    in.valid = true;
+    return in;
+}
+
+SkatingSteps skating_of(const SkateInputs& in, double fps, const SkateParams& params) {
+    if (!in.valid) return {};
+    return {box_filter_flags(raw_skating(in.left, in.right, fps, params), params.box_filter_frames),
+            box_filter_flags(raw_skating(in.right, in.left, fps, params), params.box_filter_frames)};
+}
+
+}  // namespace
+
+SkatingSteps skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet, const SkateParams& params) {
+    return skating_of(skate_inputs(motion, poses, feet), motion.fps, params);
+}
+
 FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet, const SkateParams& params) {
     FootSkate out;
-    const int frames = std::min(motion.frame_count(), poses.frame_count());
-    if (frames < 2 || !(motion.unit.metres_per_unit > 0.0) || !(motion.fps > 0.0) || !std::isfinite(motion.fps))
-        return out;
-    const double ground = estimate_ground_height(motion, poses, feet);
-    const FootSteps left = foot_steps(motion, poses, feet.left, frames, ground);
-    const FootSteps right = foot_steps(motion, poses, feet.right, frames, ground);
-    const std::vector<bool> left_skating = box_filter_flags(raw_skating(left, right, motion.fps, params), params.box_filter_frames);
-    const std::vector<bool> right_skating = box_filter_flags(raw_skating(right, left, motion.fps, params), params.box_filter_frames);
-    const double steps = double(frames - 1);
-    for (size_t t = 0; t < left_skating.size(); ++t) out.skating_frames += (left_skating[t] || right_skating[t]) ? 1 : 0;
+    const SkateInputs in = skate_inputs(motion, poses, feet);
+    if (!in.valid) return out;
+    const SkatingSteps skating = skating_of(in, motion.fps, params);
+    const double steps = double(in.frames - 1);
+    for (size_t t = 0; t < skating.left.size(); ++t) out.skating_frames += (skating.left[t] || skating.right[t]) ? 1 : 0;
     out.ratio = out.skating_frames / steps;
-    out.left_ratio = count_true(left_skating) / steps;
-    out.right_ratio = count_true(right_skating) / steps;
-    out.left_sliding_mm = weighted_sliding_m(left, params) / double(frames) * 1000.0;
-    out.right_sliding_mm = weighted_sliding_m(right, params) / double(frames) * 1000.0;
+    out.left_ratio = count_true(skating.left) / steps;
+    out.right_ratio = count_true(skating.right) / steps;
+    out.left_sliding_mm = weighted_sliding_m(in.left, params) / double(in.frames) * 1000.0;
+    out.right_sliding_mm = weighted_sliding_m(in.right, params) / double(in.frames) * 1000.0;
     out.sliding_mm = out.left_sliding_mm + out.right_sliding_mm;
     return out;
 }

@@ -48,6 +48,14 @@ struct FootSkate {
 FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet,
                              const SkateParams& params = {});
 
+// The per-step flags behind measure_foot_skate (after the box filter): flags[t - 1] is the
+// step from frame t - 1 to t. What the foot cleanup pins besides the detected contacts.
+struct SkatingSteps {
+    std::vector<bool> left, right;  // T - 1 entries each (empty below 2 frames)
+};
+SkatingSteps skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                           const SkateParams& params = {});
+
 // ---------------------------------------------------------------------------------------
 // Smoothness, coverage, novelty, strides, and compute_metrics over all of them.
 // ---------------------------------------------------------------------------------------

@@ -278,6 +278,23 @@ bool worse(double after, double before) { return after > before + 1e-9; }
 
 }  // namespace
 
+namespace {
+
+// The metric's skating steps are planted frames too: a foot that slides fast enough to count
+// as skating is exactly what the detector's speed threshold leaves out. Step t-1 -> t pins
+// both of its frames.
+FootContacts with_skating_steps(FootContacts contacts, const SkatingSteps& skating) {
+    const auto merge = [](std::vector<bool>& contact, const std::vector<bool>& steps) {
+        for (std::size_t t = 0; t < steps.size() && t + 1 < contact.size(); ++t)
+            if (steps[t]) contact[t] = contact[t + 1] = true;
+    };
+    merge(contacts.left, skating.left);
+    merge(contacts.right, skating.right);
+    return contacts;
+}
+
+}  // namespace
+
 Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) {
     if (motion.frame_count() == 0) return make_error("", "expected a motion with at least one frame");
     if (!(motion.fps > 0.0) || !std::isfinite(motion.fps)) return make_error("", "expected a positive frame rate");
@@ -291,7 +308,8 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
 
     const Motion original = motion;
     const PoseTrack poses = forward_kinematics(original);
-    const FootContacts contacts = detect_contacts(original, poses, *feet, params.contacts);
+    const FootContacts contacts = with_skating_steps(detect_contacts(original, poses, *feet, params.contacts),
+                                                     skating_steps(original, poses, *feet, params.skate));
     CleanupReport report;
     report.before = measure_foot_skate(original, poses, *feet, params.skate);
 

@@ -6,7 +6,8 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # no GL, GLFW or ImGui, so tests/test_command_stack.cpp links it without a window.
 file(GLOB MOTEX_APP_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
 add_library(motex_app_model STATIC ${MOTEX_APP_MODEL_SOURCES})
-target_link_libraries(motex_app_model PUBLIC motex_core PRIVATE motex_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(motex_app_model PUBLIC motex_core Threads::Threads PRIVATE motex_warnings)
 
 file(GLOB MOTEX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(motex ${MOTEX_APP_SOURCES})

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace motex::app {
@@ -66,6 +67,7 @@ void App::sync_document(bool play) {
         m_viewport.reset_camera(*m_document);
     }
     m_viewport.follow(*m_document, m_playback.frame());
+    fit_playback();
 }
 
 void App::update(double seconds) {
@@ -77,17 +79,75 @@ void App::update(double seconds) {
     }
     sync_document(false);
     m_viewport.handle_input(io, document(), m_playback.frame());
+    if (std::optional<SynthesisOutcome> outcome = m_job.take_result()) adopt_synthesis(std::move(*outcome));
+    const bool stale = m_editor.revision() != m_requested_revision || m_editor.current_motion().get() != m_requested_clip;
+    if (m_live_allowed && m_synthesis_status.live && m_document && stale) (void)request_synthesis();
+    m_synthesis_status.running = m_job.busy();
     m_playback.update(seconds);
     if (m_document) m_viewport.follow(*m_document, m_playback.frame());
 }
 
-void App::display(const Layout& layout) { m_viewport.display(m_renderer, layout, document(), m_playback.frame()); }
+Status App::request_synthesis() {
+    m_requested_revision = m_editor.revision();
+    m_requested_clip = m_editor.current_motion().get();
+    Result<SynthesisRequest> request = m_editor.synthesis_request();
+    if (!request) {
+        m_synthesis_status.message = request.error().message;
+        return request.error();
+    }
+    m_job.submit(std::move(*request));
+    m_synthesis_status.running = true;
+    return Ok{};
+}
+
+void App::adopt_synthesis(SynthesisOutcome outcome) {
+    if (!outcome.result) {
+        m_synthesis_status.message = "synthesis failed: " + outcome.result.error().message;
+        return;
+    }
+    SynthesisResult& result = *outcome.result;
+    Result<Document> doc = make_document("synthesized", std::move(result.motion));
+    if (!doc) {
+        m_synthesis_status.message = doc.error().message;
+        return;
+    }
+    m_preview = std::make_unique<Document>(std::move(*doc));
+    m_synthesis_status.message = std::to_string(m_preview->frame_count()) + " frames by " +
+                                 method_name(m_editor.state().synthesis.method) + " in " +
+                                 std::to_string(static_cast<int>(outcome.seconds * 1000.0 + 0.5)) + " ms";
+    fit_playback();
+}
+
+Status App::synthesize_now() {
+    if (Status requested = request_synthesis(); !requested) return requested;
+    SynthesisOutcome outcome = m_job.wait();
+    const bool ok = outcome.result.ok();
+    Error error = ok ? Error{} : outcome.result.error();
+    adopt_synthesis(std::move(outcome));
+    m_synthesis_status.running = false;
+    if (!ok) return error;
+    return Ok{};
+}
+
+void App::fit_playback() {
+    if (!m_document) return;
+    const int frames = std::max(m_document->frame_count(), m_preview ? m_preview->frame_count() : 0);
+    if (frames == m_playback.frame_count()) return;
+    const int frame = m_playback.frame();
+    m_playback.reset(frames, m_document->motion.fps, m_playback.playing());
+    m_playback.seek(frame);
+}
+
+void App::display(const Layout& layout) {
+    m_viewport.display(m_renderer, layout, document(), preview(), m_playback.frame());
+}
 
 void App::gui(const Layout& layout) {
     m_viewport.gui(layout);
     m_timeline.gui(layout, m_playback, m_editor, document(), m_note);
     if (m_timeline.history_requested()) m_history.toggle();
     m_history.gui(m_editor);
+    if (m_synthesis_panel.gui(m_editor, m_synthesis_status, layout.width)) (void)request_synthesis();
     if (Status recovered = m_recovery.gui(m_editor); !recovered) report_error("Could not recover the autosave", recovered.error());
     m_error_popup.gui();
 }

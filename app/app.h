@@ -14,6 +14,7 @@
 #include "app/model/editor.h"
 #include "app/playback.h"
 #include "app/recovery_popup.h"
+#include "app/synthesis_panel.h"
 #include "app/timeline_panel.h"
 #include "app/viewport_panel.h"
 #include "core/error.h"
@@ -54,6 +55,14 @@ public:
     // Builds this frame's ImGui windows.
     void gui(const Layout& layout);
 
+    // Live preview: when allowed (the interactive window; headless runs stay deterministic)
+    // every edit re-synthesizes in the background and the result is shown beside the clip.
+    void allow_live_preview(bool allowed) { m_live_allowed = allowed; }
+    // Synthesizes from the current clip and settings now and waits for the result (scripts).
+    Status synthesize_now();
+    // The last synthesized walk, shown beside the clip (null before the first).
+    const Document* preview() const { return m_preview ? m_preview.get() : nullptr; }
+
     // GL errors of the last display() (empty when clean).
     const std::string& gl_errors() const { return m_renderer.gl_errors(); }
 
@@ -64,6 +73,11 @@ private:
         bool operator==(const ShownClip&) const = default;
     };
     bool modal_open() const { return m_error_popup.is_pending() || m_recovery.is_pending(); }
+    Status request_synthesis();
+    // Takes a finished preview run, if any: the new walk or the engine's refusal.
+    void adopt_synthesis(SynthesisOutcome outcome);
+    // Playback spans the longer of the clip and the preview.
+    void fit_playback();
 
     render::SceneRenderer m_renderer;
     Editor m_editor;
@@ -76,6 +90,13 @@ private:
     ErrorPopup m_error_popup;
     RecoveryPopup m_recovery;
     std::string m_note = "No motion loaded.";
+    SynthesisPanel m_synthesis_panel;
+    SynthesisStatus m_synthesis_status;
+    std::unique_ptr<Document> m_preview;
+    unsigned long long m_requested_revision = ~0ull;  // editor revision of the last request
+    const Motion* m_requested_clip = nullptr;
+    bool m_live_allowed = false;
+    SynthesisJob m_job;  // last: its worker stops before the rest goes
 };
 
 // True for a project file name (".json", e.g. walk.motex.json).

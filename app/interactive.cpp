@@ -42,6 +42,7 @@ int run_interactive(const AppOptions& options) {
         return 1;
     }
     App app(std::move(*renderer));
+    app.allow_live_preview(true);
     // A missing or broken file is shown in the window, not fatal: the user can open another.
     if (app.open(motion_path(options), true)) app.editor().start_clean();
     Autosave autosave(default_autosave_path(), options.autosave_interval);

@@ -8,6 +8,7 @@
 #include "app/model/autosave.h"
 #include "app/model/script.h"
 #include "app/runners.h"
+#include "core/io/motion_file.h"
 #include "core/io/text_scanner.h"
 
 namespace motex::app {
@@ -38,6 +39,16 @@ public:
         m_stage.app->sync_document(false);
         if (frame) m_stage.app->playback().seek(*frame);
         return write_screenshot(m_stage, path);
+    }
+    Result<int> synthesize() override {
+        m_stage.app->sync_document(false);
+        if (Status done = m_stage.app->synthesize_now(); !done) return done.error();
+        return m_stage.app->preview()->frame_count();
+    }
+    Status export_synthesis(const std::string& path) override {
+        const Document* preview = m_stage.app->preview();
+        if (preview == nullptr) return make_error(path, "expected a synthesized walk to export: run synthesize first");
+        return save_motion(preview->motion, path);
     }
     void after_line(const ScriptLine& line) override {
         (void)line;

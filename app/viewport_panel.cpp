@@ -29,15 +29,39 @@ void ViewportPanel::follow(const Document& doc, int frame) {
     m_camera.target = glm::vec3(root.x, doc.figure_height * 0.5f, root.z);
 }
 
-void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc, int frame) {
+namespace {
+
+void pose_at(const Document& doc, int frame, render::SkeletonPose& out) {
+    const int t = std::clamp(frame, 0, doc.frame_count() - 1);
+    render::pose_from_transforms(doc.motion.skeleton, doc.poses.frame(t), doc.frame, out);
+}
+
+// A metre to the walker's left of the clip's direction of travel (x when it stands still).
+glm::vec3 side_offset(const Document& doc) {
+    const glm::vec3 travel(doc.travel.x, 0.0f, doc.travel.z);
+    const float length = glm::length(travel);
+    if (length < 1e-3f) return {1.0f, 0.0f, 0.0f};
+    return glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), travel / length);
+}
+
+}  // namespace
+
+void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc,
+                            const Document* preview, int frame) {
     if (doc == nullptr) {
         renderer.draw(layout.viewport, m_camera, {});
         return;
     }
-    const int t = std::clamp(frame, 0, doc->frame_count() - 1);
-    render::pose_from_transforms(doc->motion.skeleton, doc->poses.frame(t), doc->frame, m_pose);
-    const render::SceneCharacter character{&m_pose, m_style};
-    renderer.draw(layout.viewport, m_camera, {&character, 1});
+    pose_at(*doc, frame, m_pose);
+    render::SceneCharacter characters[2] = {{&m_pose, m_style}, {&m_preview_pose, m_preview_style}};
+    int count = 1;
+    if (preview != nullptr && preview->frame_count() > 0) {
+        pose_at(*preview, frame, m_preview_pose);
+        const glm::vec3 offset = side_offset(*doc);
+        for (glm::vec3& joint : m_preview_pose.joints) joint += offset;
+        count = 2;
+    }
+    renderer.draw(layout.viewport, m_camera, {characters, static_cast<size_t>(count)});
 }
 
 void ViewportPanel::gui(const Layout& layout) {

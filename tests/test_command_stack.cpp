@@ -47,6 +47,8 @@ struct RecordingHost : ScriptHost {
         frame = f;
         return Ok{};
     }
+    Result<int> synthesize() override { return make_error("", "no synthesis without a window"); }
+    Status export_synthesis(const std::string& path) override { return make_error(path, "nothing synthesized"); }
     Status screenshot(const std::string& path, std::optional<int> f) override {
         shots.push_back(path + (f ? "@" + std::to_string(*f) : ""));
         return Ok{};

@@ -194,3 +194,26 @@ TEST_CASE("pixel draws from several clips of one skeleton", "[synth][pixel]") {
     CHECK(std::count_if(used.begin(), used.end(), [](int u) { return u > 0; }) >= 2);
     CHECK(out->values.allFinite());
 }
+
+TEST_CASE("pixel fast path gives the same output on one thread and on several", "[synth][pixel]") {
+    // The distances are split by candidate rows over the threads; the choices are checked
+    // exactly, so the thread count must not change a single sample. 3 threads also puts a
+    // part boundary inside the candidate list where 2 would not.
+    const Texture& in = walk();
+    for (Weighting weighting : {Weighting::Correlation, Weighting::Physical}) {
+        PixelParams p = params(5, weighting);
+        p.frames = 300;
+        p.threads = 1;
+        const MethodOutput one = *synthesize_pixel({in}, p);
+        for (int threads : {2, 3}) {
+            p.threads = threads;
+            const MethodOutput many = *synthesize_pixel({in}, p);
+            INFO(threads << " threads, " << (weighting == Weighting::Physical ? "physical" : "correlation"));
+            CHECK(many.provenance.frame == one.provenance.frame);
+            CHECK(many.provenance.clip == one.provenance.clip);
+            CHECK(many.values == one.values);
+            CHECK(many.seams == one.seams);
+        }
+        CHECK(one.seams.size() > 5);
+    }
+}

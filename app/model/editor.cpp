@@ -210,6 +210,28 @@ Result<Motion> Editor::edited_motion() const {
     return motion;
 }
 
+Result<SynthesisRequest> Editor::synthesis_request() const {
+    const std::shared_ptr<const Motion> motion = current_motion();
+    if (!motion) return edit_error("expected a clip to synthesize from: open one first");
+    const ClipState& clip = *m_state.current_clip();
+    const int first = clip.trim_first, last = clip.trim_end(motion->frame_count());
+    SynthesisRequest request;
+    request.settings = m_state.synthesis;
+    if (first > 0 || last < motion->frame_count() - 1) {
+        auto trimmed = std::make_shared<Motion>(*motion);
+        FrameImage kept = motion->frames.middleRows(first, last - first + 1);
+        trimmed->frames = std::move(kept);
+        request.clips.push_back(std::move(trimmed));
+    } else {
+        request.clips.push_back(motion);
+    }
+    std::vector<int> boundaries;
+    for (int mark : clip.marks)
+        if (mark >= first && mark <= last) boundaries.push_back(mark - first);
+    if (boundaries.size() >= 2) request.settings.boundaries = {boundaries};
+    return request;
+}
+
 void remove_root_travel(Motion& motion) {
     if (motion.frame_count() == 0) return;
     const int joint = root_motion_joint(motion);

@@ -9,6 +9,7 @@
 
 #include "app/model/command_stack.h"
 #include "app/model/document_state.h"
+#include "app/model/synthesis_job.h"
 #include "app/model/project_file.h"
 #include "core/error.h"
 #include "core/motion.h"
@@ -68,6 +69,10 @@ public:
     Result<Motion> edited_motion() const;
     // The whole current clip as the viewer shows it (in place applied, not trimmed).
     Result<Motion> display_motion() const;
+    // What the live preview synthesizes: the current clip trimmed (with its root travel: the
+    // in-place flag is for viewing), the state's settings, and the marks inside the trim as
+    // stride boundaries when there are at least two (else the engine detects them).
+    Result<SynthesisRequest> synthesis_request() const;
 
 private:
     Result<std::shared_ptr<const Motion>> load_clip(const std::string& path);

@@ -101,6 +101,20 @@ Status run_export(const Context& c) {
     return Ok{};
 }
 
+Status run_synthesize(const Context& c) {
+    Result<int> frames = c.host.synthesize();
+    if (!frames) return c.fail(describe(frames.error()));
+    c.log += "synthesized " + std::to_string(*frames) + " frames (" +
+             method_name(c.editor.state().synthesis.method) + ")\n";
+    return Ok{};
+}
+
+Status run_export_synthesis(const Context& c) {
+    if (Status saved = c.host.export_synthesis(c.arg(0)); !saved) return c.fail(describe(saved.error()));
+    c.log += "exported " + c.arg(0) + "\n";
+    return Ok{};
+}
+
 Status check_frame_in_clip(const Context& c, int frame) {
     const int frames = c.editor.current_frame_count();
     if (frames == 0) return c.fail("expected an open clip (open PATH)");
@@ -166,6 +180,8 @@ const std::map<std::string, CommandSpec>& command_table() {
         {"redo",
          {0, 0, "redo", [](const Context& c) { return c.editor.redo() ? Status(Ok{}) : Status(c.fail("expected something to redo")); }}},
         {"frame", {1, 1, "frame N", run_frame}},
+        {"synthesize", {0, 0, "synthesize", run_synthesize}},
+        {"export-synthesis", {1, 1, "export-synthesis PATH", run_export_synthesis}},
         {"screenshot", {1, 3, "screenshot PATH [--frame N]", run_screenshot}},
         {"assert-marks", {1, 1, "assert-marks F1,F2,...", run_assert_marks}},
         {"assert-clean",

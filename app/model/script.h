@@ -4,6 +4,7 @@
 //   add-mark F | remove-mark F | move-mark FROM TO | detect-marks | trim FIRST LAST
 //   in-place on|off | set PARAM VALUE | undo | redo
 //   frame N | screenshot PATH [--frame N]
+//   synthesize | export-synthesis PATH  (the current clip and settings; waits for the result)
 //   assert-marks F1,F2,... (or "none") | assert-clean | assert-dirty
 //   crash                         (testing: the process is killed on the spot, no clean-up)
 // One command per line; blank lines and lines starting with # are skipped; a word with spaces
@@ -34,6 +35,11 @@ public:
     virtual Status show_frame(int frame) = 0;
     // Renders the window to a PNG at `path`, at `frame` when given.
     virtual Status screenshot(const std::string& path, std::optional<int> frame) = 0;
+    // Synthesizes from the current clip and settings and waits; the result is then shown.
+    // Returns the synthesized frame count.
+    virtual Result<int> synthesize() = 0;
+    // Writes the last synthesized walk (.bvh, .gltf, .glb).
+    virtual Status export_synthesis(const std::string& path) = 0;
     // After every line (the app refreshes its view and ticks the autosave here).
     virtual void after_line(const ScriptLine& line) = 0;
     // Ends the process without any clean-up, as a crash would.

@@ -1,11 +1,14 @@
 #include "core/synth/pixel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "core/analysis/correlation.h"
@@ -66,6 +69,57 @@ Eigen::MatrixXd physical_weights(int columns, int radius) {
         for (int y = std::max(0, x - radius); y <= std::min(columns - 1, x + radius); ++y) w(x, y) = 1.0;
     return w;
 }
+
+// Runs job(part) for part = 0..parts-1 on each call of run(), part 0 on the caller and the
+// others on threads kept alive between calls (a frame's work is ~0.1 ms: starting threads
+// per frame would cost more). The parts write disjoint data; run() returns when all are done.
+class PartWorkers {
+public:
+    PartWorkers() = default;
+    PartWorkers(const PartWorkers&) = delete;
+    PartWorkers& operator=(const PartWorkers&) = delete;
+    ~PartWorkers() { stop(); }
+
+    template <class Job>
+    void start(int parts, Job job) {
+        m_job = std::move(job);
+        for (int part = 1; part < parts; ++part) m_threads.emplace_back([this, part] { serve(part); });
+    }
+
+    void run() {
+        m_remaining.store(static_cast<int>(m_threads.size()));
+        m_generation.fetch_add(1);
+        m_generation.notify_all();
+        m_job(0);
+        for (int left = m_remaining.load(); left != 0; left = m_remaining.load()) m_remaining.wait(left);
+    }
+
+private:
+    void serve(int part) {
+        unsigned seen = 0;
+        for (;;) {
+            m_generation.wait(seen);  // futex wait after a short spin (libstdc++)
+            seen = m_generation.load();
+            if (m_stop.load()) return;
+            m_job(part);
+            if (m_remaining.fetch_sub(1) == 1) m_remaining.notify_one();
+        }
+    }
+
+    void stop() {
+        m_stop.store(true);
+        m_generation.fetch_add(1);
+        m_generation.notify_all();
+        for (std::thread& t : m_threads) t.join();
+        m_threads.clear();
+    }
+
+    std::function<void(int)> m_job;
+    std::vector<std::thread> m_threads;
+    std::atomic<unsigned> m_generation{0};
+    std::atomic<int> m_remaining{0};
+    std::atomic<bool> m_stop{false};
+};
 
 // The synthesis state shared by the fast path and the brute-force reference. Both make their
 // choices through choose(), from distances computed by the definition's double sums: the
@@ -250,9 +304,24 @@ private:
         m_cache.resize(candidates, m_columns);
         m_stamp.setConstant(candidates, m_columns, -1);
         m_A.resize(varying);
-        m_coef.resize(m_n);
+        m_coef.resize(m_n, varying);
+        m_parts = worker_count(candidates);
+        if (m_parts > 1) {
+            m_workers.start(m_parts, [this](int part) {
+                const auto [begin, end] = part_rows(part);
+                distances_of_rows(begin, end);
+            });
+            m_workers_started = true;
+        }
         m_margin.resize(m_columns);
         m_error_scale = margin_scale(nonzeros > 0 ? static_cast<int>(m_dense ? varying : max_neighbours()) : 0);
+    }
+
+    // Threads for the distances: params.threads (0: the hardware's), at most one per 128
+    // candidates (fewer rows do not pay for the hand-over).
+    int worker_count(int candidates) const {
+        const int wanted = m_p.threads > 0 ? m_p.threads : static_cast<int>(std::thread::hardware_concurrency());
+        return std::clamp(std::min(wanted, candidates / 128), 1, 64);
     }
 
     int max_neighbours() const {
@@ -284,6 +353,9 @@ private:
         return sum;
     }
 
+    // The lag coefficients 2 g_i o(t-i, y) and output window sums A(y) of this frame, then E
+    // and D for every candidate (split by candidate rows over the threads: each row's
+    // arithmetic is the same whichever thread does it), then the margins.
     void window_distances() {
         const int varying = static_cast<int>(m_varying.size());
         for (int j = 0; j < varying; ++j) {
@@ -292,35 +364,121 @@ private:
             for (int i = 1; i <= m_n; ++i) {
                 const double o = m_zout(m_t - i, y);
                 a += m_g[i - 1] * o * o;
-                m_coef[i - 1] = static_cast<float>(2.0 * m_g[i - 1] * o);
+                m_coef(i - 1, j) = static_cast<float>(2.0 * m_g[i - 1] * o);
             }
             m_A(j) = a;
-            const float af = static_cast<float>(a);
-            const float* z = m_zf.col(y).data();
-            for (const CandidateSegment& seg : m_cand.segments)
-                cross_window(z + seg.first_row, m_S.col(j).data() + seg.first_candidate, af,
-                             m_E.col(j).data() + seg.first_candidate, seg.length);
         }
-        if (m_dense) {
-            m_D.noalias() = m_E * m_wt;
-        } else {
-            for (int x = 0; x < m_columns; ++x) {
-                if (m_target[x] < 0) continue;
-                auto d = m_D.col(m_target[x]);
-                d.setZero();
-                for (const auto& [y, w] : m_of_varying[x]) d += static_cast<float>(w) * m_E.col(m_slot[y]);
+        if (m_workers_started)
+            m_workers.run();
+        else
+            distances_of_rows(0, m_cand.count());
+        m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
+    }
+
+    // Candidates [begin, end) of this thread's part, on 16-float boundaries (separate cache
+    // lines in every column).
+    std::pair<int, int> part_rows(int part) const {
+        const int blocks = (m_cand.count() + 15) / 16;
+        const auto edge = [&](int p) { return std::min(m_cand.count(), 16 * (blocks * p / m_parts)); };
+        return {edge(part), edge(part + 1)};
+    }
+
+    // E and D rows [begin, end).
+    void distances_of_rows(int begin, int end) {
+        if (end <= begin) return;
+        const int varying = static_cast<int>(m_varying.size());
+        for (int j = 0; j < varying; ++j) {
+            const float af = static_cast<float>(m_A(j));
+            const float* z = m_zf.col(m_varying[j]).data();
+            const float* coef = m_coef.col(j).data();
+            for (const CandidateSegment& seg : m_cand.segments) {
+                const int lo = std::max(begin, seg.first_candidate);
+                const int hi = std::min(end, seg.first_candidate + seg.length);
+                if (lo >= hi) continue;
+                cross_window(z + seg.first_row + (lo - seg.first_candidate), m_S.col(j).data() + lo, af, coef,
+                             m_E.col(j).data() + lo, hi - lo);
             }
         }
-        m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
+        const int rows = end - begin;
+        if (m_dense) {
+            m_D.middleRows(begin, rows).noalias() = m_E.middleRows(begin, rows) * m_wt;
+            return;
+        }
+        for (int x = 0; x < m_columns; ++x) {
+            if (m_target[x] < 0) continue;
+            auto d = m_D.col(m_target[x]).segment(begin, rows);
+            d.setZero();
+            for (const auto& [y, w] : m_of_varying[x])
+                d += static_cast<float>(w) * m_E.col(m_slot[y]).segment(begin, rows);
+        }
     }
 
     // e[k] = s[k] + a - sum_i coef[i-1] z[k - i]: one channel's window distances over one
     // segment (z points at the segment's first candidate row).
-    void cross_window(const float* z, const float* s, float a, float* e, int length) const {
+    void cross_window(const float* z, const float* s, float a, const float* coef, float* e, int length) const {
         // Eigen maps: SIMD without alias checks (e never overlaps z or s).
         Eigen::Map<Eigen::VectorXf> out(e, length);
         out = Eigen::Map<const Eigen::VectorXf>(s, length).array() + a;
-        for (int i = 1; i <= m_n; ++i) out -= m_coef[i - 1] * Eigen::Map<const Eigen::VectorXf>(z - i, length);
+        for (int i = 1; i <= m_n; ++i) out -= coef[i - 1] * Eigen::Map<const Eigen::VectorXf>(z - i, length);
+    }
+
+    // The picks straight from the float distances, when the bound settles every candidate:
+    // the exact best lies in [lowest - margin, lowest + margin], so the threshold lies in
+    // [threshold_of(lowest - margin), threshold_of(lowest + margin)]; a candidate more than a
+    // margin below that range is surely in, one more than a margin above it surely out. The
+    // usual case (epsilon is a 10% band, the margin a few float ulps), and the same picks as
+    // the exact scan. False (m_picks unspecified) when some candidate needs its exact distance.
+    bool picks_without_rescoring(const float* d, float lowest, double margin, int ex_begin, int ex_end) {
+        // The bounds' own double rounding (relative 1e-16) is far inside this slack.
+        const double slack = margin + 1e-12 * std::abs(static_cast<double>(lowest));
+        const float surely_in = float_below(threshold_of(lowest - slack) - slack);
+        const double surely_out = threshold_of(lowest + slack) + slack;
+        collect_at_most(d, surely_out, ex_begin, ex_end);
+        m_picks.clear();
+        for (int k : m_near) {
+            if (d[k] >= surely_in) return false;  // between the bounds: needs its exact distance
+            m_picks.push_back(k);
+        }
+        return !m_picks.empty();
+    }
+
+    // The largest float <= v and the smallest float >= v, so float comparisons against them
+    // imply the double comparisons against v.
+    static float float_below(double v) {
+        const float f = static_cast<float>(v);
+        return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    }
+    static float float_above(double v) {
+        const float f = static_cast<float>(v);
+        return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    }
+
+    static float lowest_in(const float* d, int begin, int end) {
+        if (end <= begin) return std::numeric_limits<float>::infinity();
+        return Eigen::Map<const Eigen::ArrayXf>(d + begin, end - begin).minCoeff();
+    }
+
+    // Appends to `out` the k in [begin, end) with d[k] < bound, increasing; blocks of 16 with
+    // no such k (nearly all of them) are skipped with one SIMD minimum.
+    static void collect_below(const float* d, int begin, int end, float bound, std::vector<int>& out) {
+        constexpr int kBlock = 16;
+        int k = begin;
+        for (; k + kBlock <= end; k += kBlock) {
+            if (Eigen::Map<const Eigen::Array<float, kBlock, 1>>(d + k).minCoeff() >= bound) continue;
+            for (int j = k; j < k + kBlock; ++j)
+                if (d[j] < bound) out.push_back(j);
+        }
+        for (; k < end; ++k)
+            if (d[k] < bound) out.push_back(k);
+    }
+
+    // The allowed candidates with d[k] <= bound, and maybe a few just above it (the float
+    // comparison is rounded outwards): increasing, into m_near.
+    void collect_at_most(const float* d, double bound, int ex_begin, int ex_end) {
+        const float above = std::nextafter(float_above(bound), std::numeric_limits<float>::infinity());
+        m_near.clear();
+        collect_below(d, 0, ex_begin, above, m_near);
+        collect_below(d, ex_end, m_cand.count(), above, m_near);
     }
 
     void fast_frame() {
@@ -336,25 +494,27 @@ private:
                 continue;
             }
             const float* d = m_D.col(m_target[x]).data();
-            float lowest = std::numeric_limits<float>::infinity();
-            for (int k = 0; k < ex_begin; ++k) lowest = std::min(lowest, d[k]);
-            for (int k = ex_end; k < candidates; ++k) lowest = std::min(lowest, d[k]);
+            const float lowest = std::min(lowest_in(d, 0, ex_begin), lowest_in(d, ex_end, candidates));
             // |fast - exact| <= margin for every candidate. The exact minimum lies among the
             // candidates within 2 margins of the fast one; then only the candidates within a
             // margin of the threshold need their exact distance.
             const double margin = 2.0 * m_margin(x) + 1e-300;
-            const double near_best = lowest + 2.0 * margin;
-            double best = std::numeric_limits<double>::infinity();
-            for (int k = 0; k < candidates; ++k) {
-                if ((k >= ex_begin && k < ex_end) || d[k] > near_best) continue;
-                best = std::min(best, exact_distance(x, k));
-                ++m_rescored;
+            if (picks_without_rescoring(d, lowest, margin, ex_begin, ex_end)) {
+                choose(x, m_picks);
+                continue;
             }
+            ++m_undecided;
+            // A candidate beyond near_best (or surely_out below) cannot be the best (or a
+            // pick); the few collected beyond it are judged exactly, which changes nothing.
+            collect_at_most(d, lowest + 2.0 * margin, ex_begin, ex_end);
+            double best = std::numeric_limits<double>::infinity();
+            for (int k : m_near) best = std::min(best, exact_distance(x, k));
+            m_rescored += static_cast<long long>(m_near.size());
             const double threshold = threshold_of(best);
             const double surely_in = threshold - margin, surely_out = threshold + margin;
+            collect_at_most(d, surely_out, ex_begin, ex_end);
             m_picks.clear();
-            for (int k = 0; k < candidates; ++k) {
-                if ((k >= ex_begin && k < ex_end) || d[k] > surely_out) continue;
+            for (int k : m_near) {
                 if (d[k] < surely_in) {
                     m_picks.push_back(k);
                     continue;
@@ -379,7 +539,10 @@ private:
                               std::to_string(m_in.frame_of(m_seed_start)));
         if (!m_p.reference && m_p.frames > m_n)
             m_out.notes.push_back("rescored per sample: " + std::to_string(static_cast<double>(m_rescored) /
-                                                                           (double(m_p.frames - m_n) * m_columns)));
+                                                                           (double(m_p.frames - m_n) * m_columns)) +
+                                  ", rescoring samples: " +
+                                  std::to_string(static_cast<double>(m_undecided) /
+                                                 (double(m_p.frames - m_n) * m_columns)));
     }
 
     const std::vector<Texture>& m_inputs;
@@ -392,6 +555,7 @@ private:
     int m_seed_start = 0;
     bool m_jumped = false;
     long long m_rescored = 0;
+    long long m_undecided = 0;  // samples the float bound could not settle alone
 
     StackedInputs m_in;
     Candidates m_cand;
@@ -399,7 +563,7 @@ private:
     Eigen::VectorXd m_g;
     Neighbours m_nb;
     MethodOutput m_out;
-    std::vector<int> m_source, m_run, m_pending, m_picks;
+    std::vector<int> m_source, m_run, m_pending, m_picks, m_near;
     std::vector<std::pair<int, double>> m_scored;
 
     // fast path
@@ -408,7 +572,10 @@ private:
     std::vector<int> m_target;   // column -> column of m_D, or -1 (no varying neighbour)
     std::vector<std::vector<std::pair<int, double>>> m_of_varying;  // m_nb.of without constant channels
     Eigen::MatrixXf m_zf, m_S, m_E, m_D, m_wt;
-    std::vector<float> m_coef;
+    Eigen::MatrixXf m_coef;  // n x varying: 2 g_i o(t-i, y) of this frame
+    int m_parts = 1;
+    bool m_workers_started = false;
+    PartWorkers m_workers;  // last member: its threads stop before the data they use goes
     Eigen::MatrixXd m_cache, m_w_varying;
     Eigen::MatrixXi m_stamp;
     Eigen::VectorXd m_S_max, m_A, m_margin;

@@ -38,6 +38,7 @@ struct PixelParams {
     bool reference = false;     // brute-force scan of the definition above; same output as the fast path
     int max_run = 0;            // consecutive input frames one channel may copy; 0 = half a second
     std::uint64_t seed = 1;
+    int threads = 0;            // fast path's threads for the distances; 0 = the hardware's. Same output for any count
 };
 
 // The pixel parameters of a settings struct (max_run left at its default).

@@ -130,6 +130,45 @@ TEST_CASE("the ruler shows the stride marks in a scripted screenshot", "[app][sc
     CHECK(ruler_mark_pixels(marked) >= 4 * 20);
 }
 
+// The synthesized walk's green bones (app/viewport_panel.h), anywhere in the picture.
+int preview_pixels(const RgbImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::array<int, 3> p = image.at(x, y);
+            if (p[1] >= 90 && p[1] >= p[0] + 50 && p[1] >= p[2] + 30) ++count;
+        }
+    return count;
+}
+
+TEST_CASE("a scripted synthesis shows the new walk beside the clip and exports it", "[app][script][synthesis]") {
+    const std::string dir = scratch_dir("app-script-synthesis");
+    const CommandResult r = run_script(dir, "synth.script",
+                                       "open " + quoted(kWalk) + "\n"
+                                       "screenshot " + quoted(dir + "/before.png") + " --frame 100\n"
+                                       "set method tile\n"
+                                       "set frames 600\n"
+                                       "set seed 7\n"
+                                       "synthesize\n"
+                                       "screenshot " + quoted(dir + "/after.png") + " --frame 100\n"
+                                       "export-synthesis " + quoted(dir + "/tile.bvh") + "\n"
+                                       "undo\n"
+                                       "assert-dirty\n");
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("synthesized 600 frames (tile)") != std::string::npos);
+    CHECK(preview_pixels(load_png(dir + "/before.png")) == 0);
+    CHECK(preview_pixels(load_png(dir + "/after.png")) > 200);
+    Result<Motion> exported = load_motion(dir + "/tile.bvh");
+    REQUIRE(exported.ok());
+    CHECK(exported->frame_count() == 600);
+    // Nothing synthesized yet: export-synthesis refuses with the line number.
+    const CommandResult none = run_script(dir, "none.script", "open " + quoted(kWalk) + "\nexport-synthesis " +
+                                                                 quoted(dir + "/never.bvh") + "\n");
+    CHECK(none.exit_code == 1);
+    CHECK(none.err.find("none.script:2") != std::string::npos);
+}
+
 TEST_CASE("autosave lets the next start recover the edits of a killed session", "[app][script][autosave]") {
     const std::string dir = scratch_dir("app-script-autosave");
     const std::string autosave = dir + "/state/motex/autosave.motex.json";

@@ -1,0 +1,78 @@
+#include "app/synthesis_panel.h"
+
+#include <imgui.h>
+
+#include <string>
+
+namespace motex::app {
+
+namespace {
+
+constexpr const char* kMethods[] = {"pixel", "patch", "tile", "pca", "joint"};
+
+// Reports a refused parameter in the status line rather than dropping it silently.
+void set(Editor& editor, SynthesisStatus& status, const char* name, const std::string& value, int drag_id = 0) {
+    if (Status done = editor.set_parameter(name, value, drag_id); !done) status.message = done.error().message;
+}
+
+}  // namespace
+
+void SynthesisPanel::int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int value,
+                                   int lo, int hi) {
+    int edited = value;
+    const bool changed = ImGui::SliderInt(label, &edited, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
+    if (ImGui::IsItemActivated()) m_drag_id = editor.new_drag_id();
+    if (changed && edited != value) set(editor, status, name, std::to_string(edited), m_drag_id);
+}
+
+bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_width) {
+    constexpr float kRoomyWidth = 900.0f;
+    bool run_now = false;
+    ImGui::SetNextWindowCollapsed(window_width < kRoomyWidth, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Synthesis")) {
+        ImGui::End();
+        return false;
+    }
+    const SynthesisSettings s = editor.state().synthesis;
+    int method = static_cast<int>(s.method);
+    if (ImGui::Combo("method", &method, kMethods, IM_ARRAYSIZE(kMethods)) && method != static_cast<int>(s.method))
+        set(editor, status, "method", kMethods[method]);
+    int_parameter(editor, status, "frames", "frames", s.frames, 60, 7200);
+    if (s.method == Method::Pixel || s.method == Method::Joint) {
+        int_parameter(editor, status, "neighborhood", "neighborhood", s.neighborhood, 1, 60);
+        bool correlation = s.weighting == Weighting::Correlation;
+        if (ImGui::Checkbox("correlation weighting", &correlation))
+            set(editor, status, "weighting", correlation ? "correlation" : "physical");
+        if (correlation)
+            int_parameter(editor, status, "top-k (0 = all)", "top_k", s.top_k, 0, 64);
+        else
+            int_parameter(editor, status, "physical radius", "physical_radius", s.physical_radius, 0, 8);
+    } else {
+        int_parameter(editor, status, "overlap", "overlap", s.overlap, 2, 60);
+        int_parameter(editor, status, "blend", "blend", s.blend, 0, 20);
+        if (s.method == Method::Patch) {
+            int_parameter(editor, status, "patch frames", "patch_frames", s.patch_frames, 10, 600);
+            int_parameter(editor, status, "minimum jump", "min_jump", s.min_jump, 0, 600);
+        }
+    }
+    bool cleanup = s.cleanup;
+    if (ImGui::Checkbox("foot cleanup", &cleanup)) set(editor, status, "cleanup", cleanup ? "on" : "off");
+    ImGui::Text("seed %llu", static_cast<unsigned long long>(s.seed));
+    ImGui::SameLine();
+    if (ImGui::Button("new seed")) set(editor, status, "seed", std::to_string(s.seed + 1));
+    ImGui::Separator();
+    ImGui::Checkbox("live preview", &status.live);
+    ImGui::SameLine();
+    if (ImGui::Button("Synthesize")) run_now = true;
+    if (status.running) {
+        ImGui::SameLine();
+        ImGui::TextUnformatted("running...");
+    }
+    if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
+    ImGui::End();
+    return run_now;
+}
+
+}  // namespace motex::app

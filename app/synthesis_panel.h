@@ -1,0 +1,28 @@
+#pragma once
+// The synthesis window: method and its parameters (each change an undoable editor command, so
+// the live preview re-runs), the preview's status, and "new seed" / "synthesize" buttons.
+#include <string>
+
+#include "app/model/editor.h"
+
+namespace motex::app {
+
+struct SynthesisStatus {
+    bool running = false;
+    bool live = true;          // re-synthesize on every change
+    std::string message;       // "1200 frames in 31 ms" or the engine's error
+};
+
+class SynthesisPanel {
+public:
+    // Returns true when the user asked for a run now (the Synthesize button). Starts
+    // collapsed in a window narrower than 900 logical units so it does not hide the figure.
+    bool gui(Editor& editor, SynthesisStatus& status, float window_width);
+
+private:
+    void int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int value, int lo,
+                       int hi);
+    int m_drag_id = 0;  // one undo step per slider drag
+};
+
+}  // namespace motex::app

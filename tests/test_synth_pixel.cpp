@@ -54,6 +54,9 @@ TEST_CASE("pixel rejects bad input", "[synth][pixel]") {
     p = params(1);
     p.frames = 0;
     CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    p = params(1);
+    p.threads = -1;
+    CHECK_FALSE(synthesize_pixel({t}, p).ok());
 
     Texture short_clip = t;
     short_clip.values = t.values.topRows(20);  // not longer than the neighbourhood of 20

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -31,6 +32,7 @@ std::string check_params(const std::vector<Texture>& inputs, const PixelParams& 
             check_search_params(p.frames, p.neighborhood, p.epsilon, p.top_k, p.physical_radius, p.max_run);
         !problem.empty())
         return problem;
+    if (p.threads < 0) return "expected threads >= 0";
     const int columns = inputs.front().column_count();
     if (columns == 0) return "expected a texture with columns";
     bool long_enough = false;
@@ -80,10 +82,17 @@ public:
     PartWorkers& operator=(const PartWorkers&) = delete;
     ~PartWorkers() { stop(); }
 
+    // False (and no threads left) when the system refuses a thread: the caller runs alone.
     template <class Job>
-    void start(int parts, Job job) {
+    bool start(int parts, Job job) {
         m_job = std::move(job);
-        for (int part = 1; part < parts; ++part) m_threads.emplace_back([this, part] { serve(part); });
+        try {
+            for (int part = 1; part < parts; ++part) m_threads.emplace_back([this, part] { serve(part); });
+        } catch (const std::system_error&) {
+            stop();
+            return false;
+        }
+        return true;
     }
 
     void run() {
@@ -307,11 +316,11 @@ private:
         m_coef.resize(m_n, varying);
         m_parts = worker_count(candidates);
         if (m_parts > 1) {
-            m_workers.start(m_parts, [this](int part) {
+            m_workers_started = m_workers.start(m_parts, [this](int part) {
                 const auto [begin, end] = part_rows(part);
                 distances_of_rows(begin, end);
             });
-            m_workers_started = true;
+            if (!m_workers_started) m_parts = 1;
         }
         m_margin.resize(m_columns);
         m_error_scale = margin_scale(nonzeros > 0 ? static_cast<int>(m_dense ? varying : max_neighbours()) : 0);
@@ -415,11 +424,22 @@ private:
 
     // e[k] = s[k] + a - sum_i coef[i-1] z[k - i]: one channel's window distances over one
     // segment (z points at the segment's first candidate row).
+    // Blocks of 16 candidates run through all n lags in registers (the same operations in the
+    // same order per element as one pass per lag, without reloading e n times).
     void cross_window(const float* z, const float* s, float a, const float* coef, float* e, int length) const {
-        // Eigen maps: SIMD without alias checks (e never overlaps z or s).
-        Eigen::Map<Eigen::VectorXf> out(e, length);
-        out = Eigen::Map<const Eigen::VectorXf>(s, length).array() + a;
-        for (int i = 1; i <= m_n; ++i) out -= coef[i - 1] * Eigen::Map<const Eigen::VectorXf>(z - i, length);
+        constexpr int kBlock = 16;
+        using Block = Eigen::Array<float, kBlock, 1>;
+        int k = 0;
+        for (; k + kBlock <= length; k += kBlock) {
+            Block acc = Eigen::Map<const Block>(s + k) + a;
+            for (int i = 1; i <= m_n; ++i) acc -= coef[i - 1] * Eigen::Map<const Block>(z + k - i);
+            Eigen::Map<Block>(e + k) = acc;
+        }
+        for (; k < length; ++k) {
+            float acc = s[k] + a;
+            for (int i = 1; i <= m_n; ++i) acc -= coef[i - 1] * z[k - i];
+            e[k] = acc;
+        }
     }
 
     // The picks straight from the float distances, when the bound settles every candidate:
@@ -458,10 +478,11 @@ private:
         return Eigen::Map<const Eigen::ArrayXf>(d + begin, end - begin).minCoeff();
     }
 
-    // Appends to `out` the k in [begin, end) with d[k] < bound, increasing; blocks of 16 with
-    // no such k (nearly all of them) are skipped with one SIMD minimum.
+    // Appends to `out` the k in [begin, end) with d[k] < bound, increasing; blocks of 64 with
+    // no such k (nearly all of them) are skipped with one SIMD minimum (several packets per
+    // block: Eigen reduces a block of one AVX-512 packet one float at a time).
     static void collect_below(const float* d, int begin, int end, float bound, std::vector<int>& out) {
-        constexpr int kBlock = 16;
+        constexpr int kBlock = 64;
         int k = begin;
         for (; k + kBlock <= end; k += kBlock) {
             if (Eigen::Map<const Eigen::Array<float, kBlock, 1>>(d + k).minCoeff() >= bound) continue;

@@ -38,7 +38,9 @@ struct PixelParams {
     bool reference = false;     // brute-force scan of the definition above; same output as the fast path
     int max_run = 0;            // consecutive input frames one channel may copy; 0 = half a second
     std::uint64_t seed = 1;
-    int threads = 0;            // fast path's threads for the distances; 0 = the hardware's. Same output for any count
+    // Threads for the fast path's distances (0 = the hardware's); the output is the same for any
+    // count. 1 by default: on a loaded machine the per-frame hand-over costs more than it saves.
+    int threads = 1;
 };
 
 // The pixel parameters of a settings struct (max_run left at its default).

@@ -22,22 +22,33 @@ namespace {
 
 int g_repetitions = 3;
 
-double cpu_ms() {
+double clock_ms(clockid_t clock) {
     timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    clock_gettime(clock, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-// Best process CPU time (ms) of `repetitions` calls: on a shared 2-core machine wall time
-// mostly measures the other jobs. The methods are single-threaded, so CPU time is their time.
-double best_ms(const std::function<void()>& run, int repetitions = g_repetitions) {
-    double best = 1e300;
+struct Timing {
+    double cpu = 1e300, wall = 1e300;  // best of the repetitions, each
+};
+
+// Best process CPU time and best wall time (ms) of `repetitions` calls. On a shared 2-core
+// machine wall time mostly measures the other jobs, so single-threaded runs are judged by CPU
+// time; the pixel fast path splits its distances over threads, so its CPU time is the sum of
+// both cores' and its wall time is its time (quiet machine assumed).
+Timing timed(const std::function<void()>& run, int repetitions = g_repetitions) {
+    Timing best;
     for (int i = 0; i < repetitions; ++i) {
-        const double start = cpu_ms();
+        const double cpu = clock_ms(CLOCK_PROCESS_CPUTIME_ID), wall = clock_ms(CLOCK_MONOTONIC);
         run();
-        best = std::min(best, cpu_ms() - start);
+        best.cpu = std::min(best.cpu, clock_ms(CLOCK_PROCESS_CPUTIME_ID) - cpu);
+        best.wall = std::min(best.wall, clock_ms(CLOCK_MONOTONIC) - wall);
     }
     return best;
+}
+
+double best_ms(const std::function<void()>& run, int repetitions = g_repetitions) {
+    return timed(run, repetitions).cpu;
 }
 
 MethodOutput pixel(const std::vector<Texture>& in, const PixelParams& p) {
@@ -49,8 +60,9 @@ MethodOutput pixel(const std::vector<Texture>& in, const PixelParams& p) {
     return std::move(*out);
 }
 
-PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool reference = false) {
+PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool reference = false, int threads = 1) {
     PixelParams p;
+    p.threads = threads;
     p.weighting = weighting;
     p.top_k = top_k;
     p.frames = frames;
@@ -75,7 +87,16 @@ int main(int argc, char** argv) {
     std::printf("input: CMU 07_05, %d frames x %d texture columns, %.0f fps; best of %d, CPU ms\n\n", texture.frame_count(),
                 texture.column_count(), texture.fps, g_repetitions);
 
-    std::printf("%-44s %10s\n", "pixel, n=20, 1200 output frames", "ms");
+    {
+        // The headline, on one thread (the default) and on two.
+        const PixelParams all = pixel_params_for(Weighting::Correlation, 0, 1200, false, 2);
+        const PixelParams single = pixel_params_for(Weighting::Correlation, 0, 1200, false, 1);
+        const Timing t_all = timed([&] { pixel(one, all); }), t_one = timed([&] { pixel(one, single); });
+        std::printf("headline: pixel, correlation (all channels), n=20, 1200 frames\n");
+        std::printf("  %-30s %10.1f ms wall %10.1f ms CPU\n", "2 threads", t_all.wall, t_all.cpu);
+        std::printf("  %-30s %10.1f ms wall %10.1f ms CPU\n\n", "1 thread", t_one.wall, t_one.cpu);
+    }
+    std::printf("%-44s %10s\n", "pixel (1 thread), n=20, 1200 output frames", "CPU ms");
     struct Variant {
         const char* name;
         Weighting weighting;

@@ -1,7 +1,6 @@
 // `motex-cli correlation`: Pearson correlation between the texture's channels (paper Sec. 4).
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <memory>
 
 #include "app/cli/commands.h"
@@ -67,8 +66,7 @@ int run_correlation(const CorrelationOptions& options) {
         fmt::print("wrote {}\n", options.csv);
     }
     if (!options.png.empty()) {
-        const int cell = options.cell_pixels > 0 ? options.cell_pixels
-                                                 : std::clamp(600 / std::max<int>(1, int(rho.rows())), 1, 32);
+        const int cell = options.cell_pixels > 0 ? options.cell_pixels : default_channel_pixels(rho.rows());
         const Picture picture = correlation_picture(rho, options.absolute, cell);
         if (Status saved = write_png(options.png, picture.rgba, picture.width, picture.height); !saved)
             return report(saved.error());

@@ -1,7 +1,6 @@
 // `motex-cli image`: the frame image (paper Fig. 1) as a PNG.
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <memory>
 
 #include "app/cli/commands.h"
@@ -20,14 +19,11 @@ struct ImageOptions {
     int column_pixels = 0;
 };
 
-// Narrow images are hard to read: widen each channel so the picture is about 600 pixels wide.
-int default_column_pixels(Eigen::Index columns) { return std::clamp(600 / std::max<int>(1, int(columns)), 1, 32); }
-
 int run_image(const ImageOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
     const Eigen::MatrixXd values = options.texture ? make_texture(*motion).values : Eigen::MatrixXd(motion->frames);
-    const int cell = options.column_pixels > 0 ? options.column_pixels : default_column_pixels(values.cols());
+    const int cell = options.column_pixels > 0 ? options.column_pixels : default_channel_pixels(values.cols());
     const Picture picture = frame_image_picture(values, cell, 1);
     if (Status saved = write_png(options.png, picture.rgba, picture.width, picture.height); !saved)
         return report(saved.error());

@@ -50,6 +50,10 @@ struct ClipsOptions {
 // Loads every file of `options`; on the first failure prints it and returns the error.
 Result<std::vector<Motion>> load_clips(const ClipsOptions& options);
 
+// Pixels per channel for a plot PNG of `channels` channels: about 600 pixels in all, since
+// one pixel per channel is too narrow to read (1 to 32).
+int default_channel_pixels(long channels);
+
 // Prints "FILE:LINE:COL: error: ..." to stderr and returns kExitBadInput.
 int report(const Error& error);
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 
 #include "app/cli/commands.h"
@@ -42,6 +43,10 @@ Result<std::vector<Motion>> load_clips(const ClipsOptions& options) {
         clips.push_back(std::move(*motion));
     }
     return clips;
+}
+
+int default_channel_pixels(long channels) {
+    return static_cast<int>(std::clamp(600L / std::max(1L, channels), 1L, 32L));
 }
 
 int report(const Error& error) {

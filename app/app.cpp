@@ -47,6 +47,7 @@ void App::sync_document(bool play) {
     m_shown = wanted;
     if (!wanted.motion) {
         m_document.reset();
+        m_plots.set_document(nullptr);
         m_playback.reset(0, 30.0, false);
         return;
     }
@@ -60,6 +61,7 @@ void App::sync_document(bool play) {
     const int frame = m_playback.frame();
     const bool playing = m_playback.playing();
     m_document = std::make_unique<Document>(std::move(*doc));
+    m_plots.set_document(m_document.get());
     m_playback.reset(m_document->frame_count(), m_document->motion.fps, same_clip ? playing : play);
     if (same_clip) {
         m_playback.seek(frame);
@@ -76,6 +78,7 @@ void App::update(double seconds) {
     if (!modal_open()) {
         m_timeline.handle_shortcuts(io, m_playback, m_editor);
         m_history.handle_shortcuts(io, m_editor);
+        run_menu_choice(m_menu.handle_shortcuts(io));
     }
     sync_document(false);
     m_viewport.handle_input(io, document(), m_playback.frame());
@@ -83,6 +86,7 @@ void App::update(double seconds) {
     const bool stale = m_editor.revision() != m_requested_revision || m_editor.current_motion().get() != m_requested_clip;
     if (m_live_allowed && m_synthesis_status.live && m_document && stale) (void)request_synthesis();
     m_synthesis_status.running = m_job.busy();
+    m_plots.update(m_editor, !m_live_allowed);  // headless runs wait: their pictures must be complete
     m_playback.update(seconds);
     if (m_document) m_viewport.follow(*m_document, m_playback.frame());
 }
@@ -112,6 +116,10 @@ void App::adopt_synthesis(SynthesisOutcome outcome) {
         return;
     }
     m_preview = std::make_unique<Document>(std::move(*doc));
+    const ClipState* clip = m_editor.state().current_clip();
+    const int input_frames = clip ? clip->trim_end(m_editor.current_frame_count()) - clip->trim_first + 1 : 0;
+    m_plots.set_preview(m_preview.get(), std::make_shared<const MethodOutput>(std::move(result.output)), input_frames,
+                        ++m_preview_generation);
     m_synthesis_status.message = std::to_string(m_preview->frame_count()) + " frames by " +
                                  method_name(m_editor.state().synthesis.method) + " in " +
                                  std::to_string(static_cast<int>(outcome.seconds * 1000.0 + 0.5)) + " ms";
@@ -138,16 +146,38 @@ void App::fit_playback() {
     m_playback.seek(frame);
 }
 
+Layout App::view_layout(const Layout& layout) const {
+    if (m_solo != PanelId::Viewport)
+        return without_right_strip(layout, !m_show_plots || m_plots.collapsed() ? 0.0f : m_plots.width(layout));
+    Layout whole = layout;
+    whole.viewport.height += whole.viewport.y;
+    whole.viewport.y = 0;
+    return whole;
+}
+
 void App::display(const Layout& layout) {
-    m_viewport.display(m_renderer, layout, document(), preview(), m_playback.frame());
+    if (m_solo && *m_solo != PanelId::Viewport) return;
+    m_viewport.display(m_renderer, view_layout(layout), document(), preview(), m_playback.frame());
 }
 
 void App::gui(const Layout& layout) {
-    m_viewport.gui(layout);
+    if (m_solo) {
+        if (*m_solo != PanelId::Viewport)
+            if (std::optional<int> seek = m_plots.gui_solo(*m_solo, layout, m_editor, preview(), m_playback.frame()))
+                m_playback.seek(*seek);
+        m_error_popup.gui();
+        return;
+    }
+    if (m_show_plots)
+        if (std::optional<int> seek = m_plots.gui(layout, m_editor, preview(), m_playback.frame())) m_playback.seek(*seek);
+    m_viewport.gui(without_right_strip(layout, m_show_plots ? m_plots.width(layout) : 0.0f));
     m_timeline.gui(layout, m_playback, m_editor, document(), m_note);
     if (m_timeline.history_requested()) m_history.toggle();
     m_history.gui(m_editor);
-    if (m_synthesis_panel.gui(m_editor, m_synthesis_status, layout.width)) (void)request_synthesis();
+    if (m_show_synthesis && m_synthesis_panel.gui(m_editor, m_synthesis_status, layout.width)) (void)request_synthesis();
+    files_gui();
+    // The modals come last: ImGui 1.86 asserts when a plain window begins after a modal in
+    // the frame the modal opens (ocornut/imgui#4920).
     if (Status recovered = m_recovery.gui(m_editor); !recovered) report_error("Could not recover the autosave", recovered.error());
     m_error_popup.gui();
 }

@@ -33,11 +33,13 @@ Error flag_error(const std::string& message) { return make_error("motex", messag
 
 std::string usage_text() {
     return "usage: motex [FILE]\n"
-           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [FILE]\n"
+           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
            "       motex --benchmark N [--size WxH] [--msaa N] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
            "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
-           "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n";
+           "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
+           "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
+           "--plots (headless modes) also draws the docked plots window.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
@@ -57,6 +59,7 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
         } else if (arg == "--size") {
             if (!has_value || !parse_size(arguments[i + 1], options.width, options.height))
                 return flag_error("expected WxH (each 1 to 16384) after --size, e.g. 1280x720");
+            options.size_given = true;
             ++i;
         } else if (arg == "--msaa") {
             if (!has_value || !parse_int(arguments[i + 1], options.msaa_samples) || options.msaa_samples < 1 ||
@@ -71,6 +74,15 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
         } else if (arg == "--script") {
             if (!has_value) return flag_error("expected a script path after --script");
             options.script = arguments[++i];
+        } else if (arg == "--panel") {
+            if (!has_value || !(options.panel = parse_panel_name(arguments[i + 1])))
+                return flag_error("expected a panel name (" + panel_names_text() + ") after --panel");
+            ++i;
+        } else if (arg == "--plots") {
+            options.plots = true;
+        } else if (arg == "--export-plot") {
+            if (!has_value) return flag_error("expected a PNG path after --export-plot");
+            options.export_plot = arguments[++i];
         } else if (arg == "--recover") {
             options.recover = true;
         } else if (arg == "--autosave-interval") {
@@ -79,7 +91,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             ++i;
         } else if (arg.size() > 1 && arg[0] == '-') {
             return flag_error(
-                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --script, --recover, "
+                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --script, --panel, --plots, --export-plot, "
+                "--recover, "
                 "--autosave-interval, --help; got " +
                 arg);
         } else if (options.file.empty()) {
@@ -90,6 +103,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
     }
     if (int(options.screenshot.has_value()) + int(options.benchmark_frames > 0) + int(options.script.has_value()) > 1)
         return flag_error("expected one of --screenshot, --benchmark and --script, not several");
+    if (options.export_plot && (!options.panel || !options.screenshot))
+        return flag_error("expected --export-plot with --screenshot and --panel");
     return options;
 }
 

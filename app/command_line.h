@@ -1,16 +1,22 @@
 #pragma once
 // The app's command line:
 //   motex [FILE]                                        interactive window
-//   motex --screenshot OUT.png [--frame N] [--size WxH] [FILE]   one frame to a PNG, then exit
+//   motex --screenshot OUT.png [--frame N] [--size WxH] [--panel NAME [--export-plot PLOT.png]] [FILE]
+//                                                       one frame to a PNG, then exit; --panel draws
+//                                                       one panel alone (app/panel_id.h), --export-plot
+//                                                       also writes that panel's plot as Export PNG does
 //   motex --benchmark N [--size WxH] [FILE]              N frames offscreen, prints ms per frame
 //   motex --script FILE.txt [--recover] [--size WxH] [FILE]  runs UI commands (app/model/script.h), headless
 // FILE is a motion or a project (.json). --recover takes over the autosave of a session that
 // did not exit cleanly; --autosave-interval S sets how often edits are autosaved (seconds).
-// Headless modes also take --msaa N (1, 2, 4 or 8 samples; default 4).
+// Headless modes also take --msaa N (1, 2, 4 or 8 samples; default 4) and --plots (draw the
+// docked plots window, which the interactive window always shows; off by default so the 3D
+// view fills the picture).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/panel_id.h"
 #include "core/error.h"
 
 namespace motex::app {
@@ -22,9 +28,13 @@ struct AppOptions {
     int frame = 0;                          // frame shown by --screenshot (and the first of --benchmark)
     int width = 1280;                       // --size, pixels; the window size when interactive
     int height = 720;
+    bool size_given = false;                // --size was given (else the window opens at its remembered size)
     int msaa_samples = 4;                   // --msaa, samples of the offscreen framebuffer
     std::optional<std::string> script;      // script of UI commands: headless, then exit
     bool recover = false;                   // take over the autosave without asking
+    std::optional<PanelId> panel;           // --panel: headless modes draw only this panel
+    std::optional<std::string> export_plot; // --export-plot: the panel's plot to a PNG (with --screenshot)
+    bool plots = false;                     // --plots: headless modes also draw the docked plots window
     double autosave_interval = 3.0;         // seconds between autosaves while editing
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }

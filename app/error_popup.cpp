@@ -2,12 +2,15 @@
 
 #include <imgui.h>
 
+#include <utility>
+
 namespace motex::app {
 
 void ErrorPopup::show(std::string title, std::string message) {
     m_title = std::move(title);
     m_message = std::move(message);
     m_pending = true;
+    m_dismissed = false;
 }
 
 void ErrorPopup::gui() {
@@ -27,7 +30,7 @@ void ErrorPopup::gui() {
         ImGui::TextUnformatted(m_message.c_str());
         ImGui::PopTextWrapPos();
         ImGui::Spacing();
-        if (ImGui::Button("OK", ImVec2(120.0f, 0.0f)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) ||
+        if (ImGui::Button("OK", ImVec2(120.0f, 0.0f)) || std::exchange(m_dismissed, false) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)) ||
             ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
             ImGui::CloseCurrentPopup();
             m_open = false;

@@ -48,6 +48,19 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples) {
     return 0;
 }
 
+// Where the panel's plot sits in the screenshot, so tests can find its cells.
+void report_panel(const App& app, PanelId panel) {
+    if (const std::string geometry = app.plot_geometry(panel); !geometry.empty())
+        std::printf("%s %s\n", panel_name(panel), geometry.c_str());
+}
+
+int export_plot(const App& app, PanelId panel, const std::string& path) {
+    const Result<PlotSize> written = app.export_plot(panel, path);
+    if (!written) return fail(written.error());
+    std::printf("exported %s (%dx%d)\n", path.c_str(), written->width, written->height);
+    return 0;
+}
+
 }  // namespace
 
 Result<HeadlessStage> create_headless_stage(int width, int height, int msaa_samples, Editor editor) {
@@ -95,11 +108,14 @@ int run_headless(const AppOptions& options) {
     Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
     if (!stage) return fail(stage.error());
     stage->app->playback().seek(options.frame);
+    stage->app->show_only(options.panel);
+    stage->app->show_plots(options.plots);
     if (options.screenshot) {
         if (Status written = write_screenshot(*stage, *options.screenshot); !written) return fail(written.error());
         std::printf("wrote %s (%dx%d, frame %d)\n", options.screenshot->c_str(), stage->target->width(),
                     stage->target->height(), stage->app->playback().frame());
-        return 0;
+        if (options.panel) report_panel(*stage->app, *options.panel);
+        return options.export_plot ? export_plot(*stage->app, *options.panel, *options.export_plot) : 0;
     }
     return run_benchmark(*stage, options.benchmark_frames, options.msaa_samples);
 }

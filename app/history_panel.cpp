@@ -17,7 +17,7 @@ void HistoryPanel::handle_shortcuts(const ImGuiIO& io, Editor& editor) {
 
 void HistoryPanel::gui(Editor& editor) {
     if (!m_visible) return;
-    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f + ImGui::GetFrameHeight()), ImGuiCond_FirstUseEver);  // below the menu bar
     ImGui::SetNextWindowSize(ImVec2(260.0f, 280.0f), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Undo history", &m_visible)) {
         const CommandStack& history = editor.history();

@@ -1,9 +1,15 @@
+#include <imgui.h>
+
 #include <cstdio>
+#include <filesystem>
 
 #include "app/app.h"
+#include "app/model/app_settings.h"
 #include "app/model/autosave.h"
 #include "app/platform_window.h"
 #include "app/runners.h"
+#include "core/io/atomic_file.h"
+#include "core/io/text_scanner.h"
 #include "render/render_target.h"
 
 namespace motex::app {
@@ -28,14 +34,61 @@ void check_for_recovery(App& app, Autosave& autosave, bool recover) {
     autosave.claim();
 }
 
+// ImGui's own window layout (panel positions and sizes), kept beside the settings. ImGui's
+// io.IniFilename stays null: ImGui would write the file in place, and every file we write
+// goes through write_file_atomic.
+class ImGuiLayoutFile {
+public:
+    explicit ImGuiLayoutFile(std::string path) : m_path(std::move(path)) {}
+    // Before the first frame. A missing or unreadable file leaves ImGui's defaults.
+    void load() const {
+        std::string text;
+        if (read_text_file(m_path, text, kMaxBytes)) ImGui::LoadIniSettingsFromMemory(text.data(), text.size());
+    }
+    // Every frame: writes when ImGui says the layout changed (it waits a few seconds after a move).
+    void save_if_changed() {
+        ImGuiIO& io = ImGui::GetIO();
+        if (!io.WantSaveIniSettings) return;
+        io.WantSaveIniSettings = false;
+        save();
+    }
+    void save() const {
+        size_t size = 0;
+        const char* text = ImGui::SaveIniSettingsToMemory(&size);
+        std::error_code ec;
+        std::filesystem::create_directories(std::filesystem::path(m_path).parent_path(), ec);
+        if (Status saved = write_file_atomic(m_path, std::string_view(text, size)); !saved)
+            std::fprintf(stderr, "motex: warning: could not save the window layout: %s\n", saved.error().to_string().c_str());
+    }
+
+private:
+    static constexpr size_t kMaxBytes = size_t(1) << 20;
+    std::string m_path;
+};
+
+WindowPlacement placement_of(const PlatformWindow& window) {
+    WindowPlacement placement;
+    window.get_placement(placement.x, placement.y, placement.width, placement.height);
+    placement.has_position = true;
+    return placement;
+}
+
 }  // namespace
 
 int run_interactive(const AppOptions& options) {
-    Result<std::unique_ptr<PlatformWindow>> window = PlatformWindow::create({options.width, options.height, true, "motex"});
+    const std::string settings_path = default_settings_path();
+    Result<AppSettings> loaded_settings = load_settings(settings_path);
+    AppSettings settings = loaded_settings ? *loaded_settings : AppSettings{};
+    const int width = options.size_given ? options.width : settings.window.width;
+    const int height = options.size_given ? options.height : settings.window.height;
+    Result<std::unique_ptr<PlatformWindow>> window = PlatformWindow::create({width, height, true, "motex"});
     if (!window) {
         std::fprintf(stderr, "motex: error: %s\n", window.error().message.c_str());
         return 1;
     }
+    if (settings.window.has_position && !options.size_given) (*window)->set_position(settings.window.x, settings.window.y);
+    ImGuiLayoutFile layout_file(imgui_layout_path(settings_path));
+    layout_file.load();
     Result<render::SceneRenderer> renderer = render::SceneRenderer::create();
     if (!renderer) {
         std::fprintf(stderr, "motex: error: %s\n", renderer.error().to_string().c_str());
@@ -43,16 +96,23 @@ int run_interactive(const AppOptions& options) {
     }
     App app(std::move(*renderer));
     app.allow_live_preview(true);
+    app.use_settings(std::move(settings), settings_path);
+    app.show_panels_as_remembered();
+    // A bad settings file is reported and otherwise ignored: the defaults replace it at exit.
+    if (!loaded_settings) app.report_error("Could not read the settings", loaded_settings.error());
     // A missing or broken file is shown in the window, not fatal: the user can open another.
-    if (app.open(motion_path(options), true)) app.editor().start_clean();
+    // The default clip is not a file the user chose, so it does not go into the recent list.
+    const Status opened = options.file.empty() ? app.open(motion_path(options), true) : app.open_from_ui(options.file);
+    if (opened) app.editor().start_clean();
     Autosave autosave(default_autosave_path(), options.autosave_interval);
     check_for_recovery(app, autosave, options.recover);
 
     const glm::vec3 clear(0.12f, 0.125f, 0.133f);
     double last = (*window)->time_seconds();
     std::string reported_gl_errors, title;
-    while (!(*window)->should_close()) {
+    while (!(*window)->should_close() && !app.quit_requested()) {
         (*window)->poll_events();
+        if (std::vector<std::string> dropped = (*window)->take_dropped_paths(); !dropped.empty()) (void)app.open_dropped(dropped);
         const double now = (*window)->time_seconds();
         const Layout layout = (*window)->begin_gui_frame();
         app.update(now - last);
@@ -62,6 +122,7 @@ int run_interactive(const AppOptions& options) {
         app.gui(layout);
         (*window)->render_gui();
         (*window)->swap_buffers();
+        layout_file.save_if_changed();
         if (const std::string wanted = app.window_title(); wanted != title) (*window)->set_title(title = wanted);
         // Not while the recovery question is open: writing now would overwrite what it offers.
         if (!app.recovery_pending()) {
@@ -79,6 +140,9 @@ int run_interactive(const AppOptions& options) {
     // A clean exit. The popup's Discard already removed an offered autosave; one the user never
     // answered (window closed) stays for the next start.
     autosave.remove_own();
+    layout_file.save();
+    if (Status saved = app.save_settings_now(placement_of(**window)); !saved)
+        std::fprintf(stderr, "motex: warning: could not save the settings: %s\n", saved.error().to_string().c_str());
     return 0;
 }
 

@@ -22,4 +22,13 @@ Layout compute_layout(float display_width, float display_height, float framebuff
     return layout;
 }
 
+Layout without_right_strip(const Layout& layout, float logical_width) {
+    Layout left = layout;
+    const float strip = std::clamp(logical_width, 0.0f, layout.width);
+    const float framebuffer_scale = layout.width > 0.0f ? float(layout.viewport.width) / layout.width : 1.0f;
+    left.width = layout.width - strip;
+    left.viewport.width = std::max(0, layout.viewport.width - int(std::lround(strip * framebuffer_scale)));
+    return left;
+}
+
 }  // namespace motex::app

@@ -16,4 +16,8 @@ struct Layout {
 // `ui_scale` = the user's content scale (fonts and paddings grow with it).
 Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float ui_scale);
 
+// `layout` with `logical_width` (clamped to the window) taken off its right edge: the 3D view
+// and the overlays placed by layout.width stay left of a docked side window.
+Layout without_right_strip(const Layout& layout, float logical_width);
+
 }  // namespace motex::app

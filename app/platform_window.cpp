@@ -7,6 +7,7 @@
 
 #include <cfloat>
 #include <filesystem>
+#include <utility>
 
 namespace motex::app {
 
@@ -16,6 +17,13 @@ std::string g_glfw_error;  // GLFW reports through a C callback; only one window
 
 void remember_glfw_error(int code, const char* description) {
     g_glfw_error = "GLFW error " + std::to_string(code) + ": " + (description ? description : "?");
+}
+
+std::vector<std::string> g_dropped_paths;  // filled by GLFW's drop callback, taken each frame
+
+void remember_dropped_paths(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i)
+        if (paths[i] != nullptr) g_dropped_paths.emplace_back(paths[i]);
 }
 
 constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -72,6 +80,7 @@ Result<std::unique_ptr<PlatformWindow>> PlatformWindow::create(const WindowOptio
     }
     glfwMakeContextCurrent(window->m_window);
     glfwSwapInterval(options.visible ? 1 : 0);
+    glfwSetDropCallback(window->m_window, remember_dropped_paths);
     window->setup_imgui(!options.visible);
     return window;
 }
@@ -119,6 +128,15 @@ void PlatformWindow::poll_events() { glfwPollEvents(); }
 void PlatformWindow::swap_buffers() { glfwSwapBuffers(m_window); }
 double PlatformWindow::time_seconds() const { return glfwGetTime(); }
 void PlatformWindow::set_title(const std::string& title) { glfwSetWindowTitle(m_window, title.c_str()); }
+
+void PlatformWindow::get_placement(int& x, int& y, int& width, int& height) const {
+    glfwGetWindowPos(m_window, &x, &y);
+    glfwGetWindowSize(m_window, &width, &height);
+}
+
+void PlatformWindow::set_position(int x, int y) { glfwSetWindowPos(m_window, x, y); }
+
+std::vector<std::string> PlatformWindow::take_dropped_paths() { return std::exchange(g_dropped_paths, {}); }
 
 Layout PlatformWindow::begin_gui_frame(int forced_width, int forced_height) {
     ImGui_ImplOpenGL3_NewFrame();

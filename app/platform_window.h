@@ -3,6 +3,7 @@
 // resizable) and Dear ImGui bound to it. One per process; the only file that knows GLFW.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/layout.h"
 #include "core/error.h"
@@ -32,6 +33,11 @@ public:
     void swap_buffers();
     double time_seconds() const;
     void set_title(const std::string& title);
+    // Where the window is, in screen coordinates (what the app remembers between runs).
+    void get_placement(int& x, int& y, int& width, int& height) const;
+    void set_position(int x, int y);
+    // The paths dropped on the window since the last call (drag and drop), in drop order.
+    std::vector<std::string> take_dropped_paths();
 
     // Starts an ImGui frame sized to the window (or to width x height logical units at
     // scale 1 when given, for offscreen rendering) and returns where the panels go.

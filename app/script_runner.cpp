@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/headless_stage.h"
+#include "app/model/app_settings.h"
 #include "app/model/autosave.h"
 #include "app/model/script.h"
 #include "app/runners.h"
@@ -55,6 +56,16 @@ public:
         m_stage.app->sync_document(false);
         tick_autosave();
     }
+    void opened(const std::string& path) override { m_stage.app->remember_opened(path); }
+    Status open_as_user(const std::string& path) override { return m_stage.app->open_from_ui(path, false); }
+    std::vector<std::string> recent_files() const override { return m_stage.app->settings().recent_files; }
+    Status open_recent(const std::string& path) override { return m_stage.app->open_recent(path); }
+    Result<std::string> drop_files(const std::vector<std::string>& paths) override {
+        return describe_drop(m_stage.app->open_dropped(paths));
+    }
+    Result<std::string> export_as(const ExportRequest& request) override { return m_stage.app->export_motion(request); }
+    std::string error_shown() const override { return m_stage.app->error_message(); }
+    void dismiss_error() override { m_stage.app->dismiss_error(); }
     void crash() override {
         tick_autosave();
         std::fflush(nullptr);
@@ -109,9 +120,27 @@ int run_script_mode(const AppOptions& options) {
             return fail(opened.error());
 
     Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
+    if (stage) {
+        stage->app->show_only(options.panel);  // --panel: the script's screenshots show that panel
+        stage->app->show_plots(options.plots);
+    }
     if (!stage) return fail(stage.error());
+    // The recent files and last folder are the user's, as in the window: a script that opens
+    // files adds them (tests point XDG_CONFIG_HOME at a scratch folder). A bad file is ignored.
+    const std::string settings_path = default_settings_path();
+    Result<AppSettings> settings = load_settings(settings_path);
+    if (!settings) std::fprintf(stderr, "motex: warning: settings ignored: %s\n", settings.error().to_string().c_str());
+    stage->app->use_settings(settings ? *settings : AppSettings{}, settings_path);
     Autosave autosave(autosave_path, options.autosave_interval);
-    if (recovered_any) autosave.claim();
+    if (recovered_any) {
+        autosave.claim();
+    } else if (Result<std::optional<ProjectFile>> waiting = find_recovery(autosave_path); !waiting || *waiting) {
+        // A crashed session's work (or a file we cannot read): never write over it.
+        autosave.leave_alone();
+        std::fprintf(stderr, "motex: note: keeping the autosave of an earlier session at %s (--recover takes it over); "
+                             "this script's edits are not autosaved\n",
+                     autosave_path.c_str());
+    }
     WindowScriptHost host(*stage, autosave);
 
     std::string log;

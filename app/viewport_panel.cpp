@@ -69,7 +69,8 @@ void ViewportPanel::gui(const Layout& layout) {
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
     const float margin = ImGui::GetFontSize() * 0.7f;
-    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, margin), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    // Below the main menu bar (one frame height).
+    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, margin + ImGui::GetFrameHeight()), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.35f);
     if (ImGui::Begin("##viewport-help", nullptr, flags)) {
         ImGui::TextDisabled("drag: orbit   wheel: zoom   F: frame");

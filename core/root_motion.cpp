@@ -58,12 +58,16 @@ double heading_of(const Quat& rotation, UpAxis up) {
 int root_motion_joint(const Motion& motion) {
     const Skeleton& skeleton = motion.skeleton;
     if (skeleton.joint_count() == 0 || !channels_constant(motion, skeleton.joints[0])) return 0;
+    // The first child of every joint in one pass (the lowest index wins): Skeleton::children
+    // scans the whole skeleton, and the walk below may go 100000 joints deep.
+    std::vector<int> first_child(skeleton.joints.size(), -1);
+    for (int j = skeleton.joint_count() - 1; j > 0; --j)
+        if (skeleton.joints[j].parent >= 0) first_child[skeleton.joints[j].parent] = j;
     // Walk down the first-child chain while each joint stands still.
     int joint = 0;
     for (;;) {
-        const std::vector<int> children = skeleton.children(joint);
-        if (children.empty()) return 0;
-        const int child = children.front();
+        const int child = first_child[joint];
+        if (child < 0) return 0;
         if (position_channels_move(motion, skeleton.joints[child])) return child;
         if (!channels_constant(motion, skeleton.joints[child])) return 0;
         joint = child;

@@ -14,6 +14,7 @@ packages=(
   libfast-float-dev libbenchmark-dev
   libgl-dev libgl1-mesa-dri xvfb xauth
   assimp-testmodels ccache
+  clang-14 libclang-rt-14-dev
 )
 
 as_root() {

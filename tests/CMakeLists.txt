@@ -15,7 +15,7 @@ target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
 
 # Unit tests of the app's editing model (app/model, no window) need motex_app_model, which
 # exists only when the app is built.
-set(MOTEX_APP_MODEL_TESTS test_command_stack)
+set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files)
 
 # tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
 file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -37,6 +37,17 @@ foreach(source ${MOTEX_CORE_TESTS})
   add_test(NAME ${name} COMMAND ${name})
 endforeach()
 
+# test_fuzz_regressions also replays the project-file findings: it needs the project parser of
+# the app's editing model (no GL), compiled in when the app (and motex_app_model) is not built.
+if(TARGET test_fuzz_regressions)
+  if(TARGET motex_app_model)
+    target_link_libraries(test_fuzz_regressions PRIVATE motex_app_model)
+  else()
+    target_sources(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/app/model/project_file.cpp
+                   ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp ${PROJECT_SOURCE_DIR}/app/model/synthesis_parameters.cpp)
+  endif()
+endif()
+
 # tests/app/test_*.cpp: the renderer and the app, under Xvfb where there is no display.
 if(MOTEX_BUILD_APP)
   file(GLOB MOTEX_APP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp)
@@ -52,6 +63,19 @@ if(MOTEX_BUILD_APP)
     add_dependencies(${name} motex)
     add_test(NAME ${name} COMMAND ${name})
   endforeach()
+endif()
+
+# libFuzzer targets, one per parser (scripts/fuzz.sh configures a Clang build with MOTEX_FUZZ=ON).
+if(MOTEX_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
+endif()
+
+# test_atomic_save SIGKILLs this saver in the middle of its saves.
+add_executable(save_loop tools/save_loop.cpp)
+target_link_libraries(save_loop PRIVATE motex_core motex_warnings)
+if(TARGET test_atomic_save)
+  add_dependencies(test_atomic_save save_loop)
+  target_compile_definitions(test_atomic_save PRIVATE MOTEX_SAVE_LOOP_PATH="$<TARGET_FILE:save_loop>")
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -22,7 +22,7 @@ using namespace motex::test;
 
 namespace {
 
-const std::string kWalk = "cmu-bvh/motion-viewer/07_05.bvh";  // 518 frames at 120 fps
+const std::string kWalk = "cmu-bvh/motion-viewer/07_05.bvh";  // 517 frames at 120 fps (+ a T-pose the editor drops)
 
 DocumentState one_clip_state() {
     DocumentState state;
@@ -173,7 +173,7 @@ TEST_CASE("a drag of one mark is one undo step", "[app-model][undo]") {
 TEST_CASE("the editor edits a real walk through commands", "[app-model][editor]") {
     Editor editor;
     REQUIRE(editor.open_clip(mocap(kWalk)));
-    REQUIRE(editor.current_frame_count() == 518);
+    REQUIRE(editor.current_frame_count() == 517);
     CHECK(editor.history().name(0) == "Open 07_05.bvh");
 
     REQUIRE(editor.add_mark(120));
@@ -185,15 +185,16 @@ TEST_CASE("the editor edits a real walk through commands", "[app-model][editor]"
 
     SECTION("detected marks are right-foot touchdowns one stride period apart") {
         REQUIRE(editor.detect_marks());
-        // Measured: 3, 136, 323, 508. Frame 0 is a T-pose, so the walk's first touchdown comes
-        // early; the whole strides after it match the clip's own cycle period (188 frames).
+        // The file's T-pose frame is left out, so these are `motex-cli analyze`'s boundaries
+        // (135, 322, 507); the strides match the clip's own cycle period (188 frames).
         const std::vector<int> marks = editor.state().current_clip()->marks;
-        REQUIRE(marks.size() == 4);
+        CHECK(marks == std::vector<int>{135, 322, 507});
+        REQUIRE(marks.size() == 3);
         const CyclePeriod period = detect_cycle_period(*editor.current_motion());
         REQUIRE(period.found);
+        CHECK(marks[1] - marks[0] == Approx(period.frames).epsilon(0.05));
         CHECK(marks[2] - marks[1] == Approx(period.frames).epsilon(0.05));
-        CHECK(marks[3] - marks[2] == Approx(period.frames).epsilon(0.05));
-        CHECK(editor.history().name(editor.history().position() - 1) == "Detect strides (4 marks)");
+        CHECK(editor.history().name(editor.history().position() - 1) == "Detect strides (3 marks)");
         editor.undo();
         CHECK(editor.state().current_clip()->marks == std::vector<int>{120, 300});
     }
@@ -211,15 +212,15 @@ TEST_CASE("the editor edits a real walk through commands", "[app-model][editor]"
         CHECK(edited->frames(0, y) == source.frames(10, y));
         CHECK(edited->frames.col(y).maxCoeff() > edited->frames.col(y).minCoeff());
         // The whole clip again is stored as "to the end".
-        REQUIRE(editor.set_trim(0, 517));
+        REQUIRE(editor.set_trim(0, 516));
         CHECK(editor.state().current_clip()->trim_last == -1);
     }
     SECTION("bad edits are errors and change nothing") {
         const DocumentState before = editor.state();
         const size_t steps = editor.history().size();
-        const Status past_end = editor.add_mark(518);
+        const Status past_end = editor.add_mark(517);
         REQUIRE_FALSE(past_end);
-        CHECK(past_end.error().message == "expected a frame between 0 and 517, got 518");
+        CHECK(past_end.error().message == "expected a frame between 0 and 516, got 517");
         CHECK_FALSE(editor.add_mark(120));
         CHECK_FALSE(editor.remove_mark(121));
         CHECK_FALSE(editor.move_mark(120, 300));
@@ -289,7 +290,7 @@ TEST_CASE("bad project files are errors that name the file and what was expected
         {project_with("", ", \"current\": 3"), "expected current (a clip index)"},
         {project_with("", ", \"synthesis\": {\"method\": \"magic\"}"), "expected method pixel, patch, tile, pca or joint"},
         {project_with("", ", \"synthesis\": {\"overlap\": 0}"), "expected overlap between 1 and 10000"},
-        {project_with(", \"marks\": [10, 600]"), "expected marks between 0 and 517, got 600"},
+        {project_with(", \"marks\": [10, 600]"), "expected marks between 0 and 516, got 600"},
         {"{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"missing.bvh\"}]}", "missing.bvh"},
     };
     for (const Case& c : cases) {
@@ -392,14 +393,14 @@ TEST_CASE("scripts run through the editor and stop at the first bad line", "[app
             std::string line, expected;
         };
         const Case cases[] = {
-            {"add-mark 900", "edit.script:2: error: add-mark: expected a frame between 0 and 517, got 900"},
+            {"add-mark 900", "edit.script:2: error: add-mark: expected a frame between 0 and 516, got 900"},
             {"add-mark ten", "edit.script:2: error: add-mark: expected FRAME as a frame number, got 'ten'"},
             {"move-mark 5", "edit.script:2: error: move-mark: expected move-mark FROM TO"},
             {"assert-marks 1,2", "edit.script:2: error: assert-marks: expected marks 1,2, got none"},
             {"jump 4", "edit.script:2: error: expected a command ("},
             {"redo", "edit.script:2: error: redo: expected something to redo"},
             {"set pca 1,x", "edit.script:2: error: set: expected pca as comma-separated"},
-            {"frame 518", "edit.script:2: error: frame: expected a frame between 0 and 517, got 518"},
+            {"frame 517", "edit.script:2: error: frame: expected a frame between 0 and 516, got 517"},
             {"open-project /no/such/p.motex.json", "edit.script:2: error: open-project: /no/such/p.motex.json"},
         };
         for (const Case& c : cases) {

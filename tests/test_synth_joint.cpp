@@ -118,8 +118,9 @@ TEST_CASE("joint grows a CMU walk that keeps walking", "[synth][joint]") {
         CHECK(replay < static_cast<int>(1.1 * in.fps));
         CHECK(o.seams.size() > 10);
 
-        // Same factor as the pixel method: a whole joint jumps to a close match, and the
-        // Euler angles come back from its quaternion continuously (no 360 or gimbal flips).
+        // A whole joint jumps to a close match (after a run it must jump at least n frames
+        // away, ReplayGuard), and the Euler angles come back from its quaternion
+        // continuously: no 360 or gimbal flips, which would be 50x and more.
         double worst_ratio = 0.0;
         for (int c = 0; c < in.column_count(); ++c) {
             if (!in.columns[c].is_angle) continue;
@@ -127,7 +128,7 @@ TEST_CASE("joint grows a CMU walk that keeps walking", "[synth][joint]") {
                 std::max(worst_ratio, max_abs_step(o.values.col(c)) / std::max(max_abs_step(in.values.col(c)), 1e-9));
         }
         INFO("worst angle step ratio output/input " << worst_ratio);
-        CHECK(worst_ratio < 8.0);
+        CHECK(worst_ratio < 12.0);
 
         const double in_speed = in.values.col(kForwardSpeed).mean();
         const double got = o.values.col(kForwardSpeed).sum() / in.fps;

@@ -116,6 +116,24 @@ TEST_CASE("pixel grows a CMU walk that keeps walking", "[synth][pixel]") {
         CHECK(replay < static_cast<int>(1.1 * in.fps));
         CHECK(o.seams.size() > 10);
 
+        // No frozen pose: at the clip's last frame the best match of the window is that frame
+        // again, and copying it over and over froze every channel for the rest of the output
+        // (ReplayGuard bans it). A slow channel may hold a value for a few frames (measured up
+        // to 10), never for a tenth of a second, and the sources spread over the clip rather
+        // than piling up at its end.
+        int longest_repeat = 1, at_last_frame = 0;
+        for (int c = 0; c < in.column_count(); ++c) {
+            if (in.values.col(c).maxCoeff() == in.values.col(c).minCoeff()) continue;  // any copy is the same
+            int repeat = 1;
+            for (int t = 1; t < o.provenance.frame.rows(); ++t) {
+                repeat = o.provenance.frame(t, c) == o.provenance.frame(t - 1, c) ? repeat + 1 : 1;
+                longest_repeat = std::max(longest_repeat, repeat);
+            }
+            at_last_frame += static_cast<int>((o.provenance.frame.col(c).array() == in.frame_count() - 1).count());
+        }
+        CHECK(longest_repeat < static_cast<int>(0.1 * in.fps));
+        CHECK(at_last_frame < static_cast<int>(0.01 * o.provenance.frame.size()));
+
         // Continuity: a channel that jumps to another input place lands where the window
         // matched, within the match tolerance, not anywhere in its range. The tolerance is a
         // fraction of the channel's spread across strides (a knee's same-phase angle varies by

@@ -20,6 +20,7 @@ int run(int argc, char** argv) {
         add_loop_command(app),
         add_correlation_command(app),
         add_image_command(app),
+        add_batch_command(app),
     };
     try {
         app.parse(argc, argv);

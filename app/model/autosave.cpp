@@ -19,7 +19,7 @@ std::string default_autosave_path() {
 
 Status Autosave::update(const DocumentState& state, unsigned long long revision, bool clean,
                         const std::string& project_path, double now) {
-    if (revision == m_written_revision) return Ok{};
+    if (m_leave_alone || revision == m_written_revision) return Ok{};
     if (clean) {
         // The saved project holds exactly this state: nothing to recover.
         remove();

@@ -33,6 +33,9 @@ public:
     }
     // This session took over the autosave (recovered it): it is ours to remove.
     void claim() { m_owned = true; }
+    // Another session's autosave is waiting to be recovered: this one never writes over it
+    // (its own edits then go unsaved until that one is recovered or discarded).
+    void leave_alone() { m_leave_alone = true; }
 
     const std::string& path() const { return m_path; }
     int writes() const { return m_writes; }
@@ -44,6 +47,7 @@ private:
     double m_last_write = -1e300;
     int m_writes = 0;
     bool m_owned = false;
+    bool m_leave_alone = false;
 };
 
 // The autosave at `path` when it is worth offering: it exists, parses, and is newer than the

@@ -40,7 +40,11 @@ int Editor::current_frame_count() const {
 
 Result<std::shared_ptr<const Motion>> Editor::load_clip(const std::string& path) {
     if (const auto it = m_clips.find(path); it != m_clips.end()) return it->second;
-    Result<Motion> motion = load_motion(path);
+    // Like the CLI: the cgspeed conversions' added T-pose frame is left out, so frame numbers
+    // and detected marks match `motex-cli analyze` (the motion's warnings say so).
+    LoadOptions options;
+    options.drop_synthetic_rest_frame = true;
+    Result<Motion> motion = load_motion(path, options);
     if (!motion) return motion.error();
     if (motion->frame_count() == 0) return make_error(path, "expected at least one frame of motion, found none");
     if (std::string problem = motion->validate(); !problem.empty()) return make_error(path, problem);

@@ -30,7 +30,9 @@ public:
     std::shared_ptr<const Motion> current_motion() const;
     int current_frame_count() const;
 
-    // Loads `path` (any format core reads) and makes it the current clip (undoable).
+    // Loads `path` (any format core reads) and makes it the current clip (undoable). A first
+    // frame that is a synthetic rest pose (core/io/motion_file.h) is dropped, as the CLI does;
+    // the motion's warnings then say so.
     Status open_clip(const std::string& path);
     // Stride marks of the current clip, in frames of the untrimmed clip.
     Status add_mark(int frame);

@@ -8,6 +8,7 @@
 #include "app/model/synthesis_parameters.h"
 #include "core/synth/settings_json.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_limits.h"
 #include "core/io/text_scanner.h"
 
 namespace motex::app {
@@ -42,19 +43,6 @@ json project_settings_json(const SynthesisSettings& s) {
     return out;
 }
 
-// Line and column of byte `offset` of `text` (1-based), for nlohmann's parse errors.
-TextLocation location_of(std::string_view text, size_t offset) {
-    TextLocation where;
-    for (size_t i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++where.line;
-            where.column = 1;
-        } else {
-            ++where.column;
-        }
-    }
-    return where;
-}
 
 // Reads the fields of one JSON object, remembering the first thing that was wrong.
 class Reader {
@@ -201,12 +189,19 @@ std::string project_json(const DocumentState& state, const std::string& path, co
 }
 
 Result<ProjectFile> parse_project(std::string_view text, const std::string& path) {
+    if (const std::optional<size_t> at = json_too_deep_at(text)) {
+        const TextLocation where = location_of(text, *at);
+        return make_error(path, "expected a project file nested at most " + std::to_string(kMaxJsonDepth) + " levels deep",
+                          where.line, where.column);
+    }
     json root;
     try {
         root = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
         const TextLocation where = location_of(text, e.byte > 0 ? e.byte - 1 : 0);
         return make_error(path, "expected a JSON project file: " + std::string(e.what()), where.line, where.column);
+    } catch (const json::exception& e) {  // a number too large for a double (out_of_range.406), ...
+        return make_error(path, "expected a JSON project file: " + std::string(e.what()));
     }
     Reader r(path);
     if (!root.is_object()) return make_error(path, "expected a JSON object (a motex project), got " + std::string(root.type_name()));

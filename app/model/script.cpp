@@ -1,5 +1,6 @@
 #include "app/model/script.h"
 
+#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -115,6 +116,75 @@ Status run_export_synthesis(const Context& c) {
     return Ok{};
 }
 
+Status run_export_as(const Context& c) {
+    ExportRequest request;
+    if (!parse_export_source(c.arg(0), request.source))
+        return c.fail("expected original or synthesized, got " + quote_token(c.arg(0)));
+    request.path = c.arg(1);
+    Result<std::string> written = c.host.export_as(request);
+    if (!written) return c.fail(describe(written.error()));
+    c.log += *written + "\n";
+    return Ok{};
+}
+
+// The UI's opens do not stop the script on failure: the dialog shows it and assert-error checks it.
+void log_ui_open(const Context& c, const std::string& path, const Status& opened) {
+    c.log += (opened ? "opened " : "could not open ") + path + (opened ? "" : ": " + describe(opened.error())) + "\n";
+}
+
+Status run_open(const Context& c, bool project) {
+    Status opened = project ? c.editor.open_project(c.arg(0)) : c.editor.open_clip(c.arg(0));
+    if (!opened) return c.wrap(opened);
+    c.host.opened(c.arg(0));
+    return Ok{};
+}
+
+Status run_open_recent(const Context& c) {
+    int n = 0;
+    if (Status ok = c.frame_arg(0, "N", n); !ok) return ok;
+    const std::vector<std::string> recent = c.host.recent_files();
+    if (n < 1 || n > int(recent.size()))
+        return c.fail("expected N between 1 and " + std::to_string(recent.size()) + " (the recent files), got " + std::to_string(n));
+    log_ui_open(c, recent[size_t(n - 1)], c.host.open_recent(recent[size_t(n - 1)]));
+    return Ok{};
+}
+
+Status run_drop(const Context& c) {
+    const std::vector<std::string> paths(c.line.words.begin() + 1, c.line.words.end());
+    Result<std::string> dropped = c.host.drop_files(paths);
+    if (!dropped) return c.fail(describe(dropped.error()));
+    c.log += "dropped: " + *dropped + "\n";
+    return Ok{};
+}
+
+Status run_assert_error(const Context& c) {
+    const std::string shown = c.host.error_shown();
+    if (c.arg(0) == "none") {
+        if (!shown.empty()) return c.fail("expected no error dialog, found one saying: " + shown);
+        return Ok{};
+    }
+    if (shown.empty()) return c.fail("expected an error dialog saying " + quote_token(c.arg(0)) + ", found none");
+    if (shown.find(c.arg(0)) == std::string::npos)
+        return c.fail("expected the error dialog to say " + quote_token(c.arg(0)) + ", it says: " + shown);
+    c.host.dismiss_error();
+    return Ok{};
+}
+
+Status run_assert_clip(const Context& c) {
+    const ClipState* clip = c.editor.state().current_clip();
+    const std::string actual = clip ? std::filesystem::path(clip->path).filename().string() : "none";
+    if (actual != c.arg(0)) return c.fail("expected the clip " + c.arg(0) + ", got " + actual);
+    return Ok{};
+}
+
+Status run_assert_frames(const Context& c) {
+    int expected = 0;
+    if (Status ok = c.frame_arg(0, "N", expected); !ok) return ok;
+    if (c.editor.current_frame_count() != expected)
+        return c.fail("expected " + std::to_string(expected) + " frames, got " + std::to_string(c.editor.current_frame_count()));
+    return Ok{};
+}
+
 Status check_frame_in_clip(const Context& c, int frame) {
     const int frames = c.editor.current_frame_count();
     if (frames == 0) return c.fail("expected an open clip (open PATH)");
@@ -158,8 +228,20 @@ Status run_assert_marks(const Context& c) {
 
 const std::map<std::string, CommandSpec>& command_table() {
     static const std::map<std::string, CommandSpec> table = {
-        {"open", {1, 1, "open PATH", [](const Context& c) { return c.wrap(c.editor.open_clip(c.arg(0))); }}},
-        {"open-project", {1, 1, "open-project PATH", [](const Context& c) { return c.wrap(c.editor.open_project(c.arg(0))); }}},
+        {"open", {1, 1, "open PATH", [](const Context& c) { return run_open(c, false); }}},
+        {"open-project", {1, 1, "open-project PATH", [](const Context& c) { return run_open(c, true); }}},
+        {"browse-open",
+         {1, 1, "browse-open PATH",
+          [](const Context& c) {
+              log_ui_open(c, c.arg(0), c.host.open_as_user(c.arg(0)));
+              return Status(Ok{});
+          }}},
+        {"open-recent", {1, 1, "open-recent N", run_open_recent}},
+        {"drop", {1, 64, "drop PATH...", run_drop}},
+        {"export-as", {2, 2, "export-as original|synthesized PATH", run_export_as}},
+        {"assert-error", {1, 1, "assert-error TEXT|none", run_assert_error}},
+        {"assert-clip", {1, 1, "assert-clip NAME|none", run_assert_clip}},
+        {"assert-frames", {1, 1, "assert-frames N", run_assert_frames}},
         {"save-project",
          {1, 1, "save-project PATH",
           [](const Context& c) {

@@ -5,6 +5,12 @@
 //   in-place on|off | set PARAM VALUE | undo | redo
 //   frame N | screenshot PATH [--frame N]
 //   synthesize | export-synthesis PATH  (the current clip and settings; waits for the result)
+//   export-as original|synthesized PATH  (File > Export...: the clip as edited or the synthesized walk)
+//   browse-open PATH | open-recent N | drop PATH...   (opened as the UI does: File > Open...,
+//                                 File > Recent files (1 = most recent), drag and drop; a failure
+//                                 shows the error dialog, leaves the document and does not stop the script)
+//   assert-error TEXT|none        (the error dialog says TEXT, then is closed with OK; or no dialog)
+//   assert-clip NAME|none | assert-frames N   (the current clip's file name; its frame count)
 //   assert-marks F1,F2,... (or "none") | assert-clean | assert-dirty
 //   crash                         (testing: the process is killed on the spot, no clean-up)
 // One command per line; blank lines and lines starting with # are skipped; a word with spaces
@@ -15,6 +21,7 @@
 #include <vector>
 
 #include "app/model/editor.h"
+#include "app/model/export_request.h"
 #include "core/error.h"
 
 namespace motex::app {
@@ -44,6 +51,25 @@ public:
     virtual void after_line(const ScriptLine& line) = 0;
     // Ends the process without any clean-up, as a crash would.
     virtual void crash() = 0;
+
+    // The UI's file actions (app/app.h). Without an app they refuse, saying so.
+    // After the script's own open / open-project succeeded (the app lists it in recent files).
+    virtual void opened(const std::string& path) { (void)path; }
+    // File > Open... with `path` chosen; a failure is shown in the error dialog.
+    virtual Status open_as_user(const std::string& path) { return no_app(path); }
+    // File > Recent files: the list (most recent first) and opening one of it.
+    virtual std::vector<std::string> recent_files() const { return {}; }
+    virtual Status open_recent(const std::string& path) { return no_app(path); }
+    // Drag and drop of `paths`; returns what happened, as the user is told.
+    virtual Result<std::string> drop_files(const std::vector<std::string>& paths) { return no_app(paths.front()); }
+    // File > Export...'s Export button.
+    virtual Result<std::string> export_as(const ExportRequest& request) { return no_app(request.path); }
+    // The error dialog's message ("" when none is up), and its OK button.
+    virtual std::string error_shown() const { return ""; }
+    virtual void dismiss_error() {}
+
+private:
+    static Error no_app(const std::string& path) { return make_error(path, "expected the app to do this (no window here)"); }
 };
 
 // Runs every line in order and stops at the first failure, an Error naming the script file

@@ -434,7 +434,10 @@ void append_fixed6(std::string& out, double v) {
     append_chars(out, buffer, result.ptr);
 }
 
-void append_indent(std::string& out, int depth) { out.append(static_cast<size_t>(depth), '\t'); }
+// Indents stop growing past kMaxIndent tabs: a chain of 100000 joints would otherwise take
+// gigabytes of tabs (the reader ignores indentation; real skeletons nest about 10 deep).
+constexpr int kMaxIndent = 64;
+void append_indent(std::string& out, int depth) { out.append(static_cast<size_t>(std::min(depth, kMaxIndent)), '\t'); }
 
 // The joint's channels in the order to write them: its list order, except that rotation
 // channels follow rotation_order (an ASF joint lists "rx ry rz" yet composes Z*Y*X).
@@ -464,7 +467,7 @@ public:
         m_out += "HIERARCHY\n";
         const Skeleton& s = m_motion.skeleton;
         for (int j = 0; j < s.joint_count(); ++j)
-            if (s.joints[j].parent < 0) write_joint(j, 0);
+            if (s.joints[j].parent < 0) write_tree(j);
         write_motion();
         return std::move(m_out);
     }
@@ -485,7 +488,32 @@ private:
         m_out += '\n';
     }
 
-    void write_joint(int index, int depth) {
+    // Depth first from `root`, with an explicit stack: a hierarchy may nest 100000 joints.
+    void write_tree(int root) {
+        struct Step {
+            int joint;
+            int depth;
+            bool closing;  // write the joint's '}' (its children are written)
+        };
+        std::vector<Step> stack{{root, 0, false}};
+        while (!stack.empty()) {
+            const Step step = stack.back();
+            stack.pop_back();
+            if (step.closing) {
+                append_indent(m_out, step.depth);
+                m_out += "}\n";
+                continue;
+            }
+            const bool end_site = open_joint(step.joint, step.depth);
+            stack.push_back({step.joint, step.depth, true});
+            if (end_site) continue;
+            const std::vector<int>& children = m_children[step.joint];
+            for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back({*it, step.depth + 1, false});
+        }
+    }
+
+    // Writes the joint's header, OFFSET and CHANNELS; true for an End Site (no children).
+    bool open_joint(int index, int depth) {
         const Joint& joint = m_motion.skeleton.joints[index];
         const bool end_site = joint.is_end_site && joint.channels.empty() && m_children[index].empty() && joint.parent >= 0;
         append_indent(m_out, depth);
@@ -509,10 +537,8 @@ private:
             }
             m_out += '\n';
             m_columns.push_back({joint.first_column, order});
-            for (int child : m_children[index]) write_joint(child, depth + 1);
         }
-        append_indent(m_out, depth);
-        m_out += "}\n";
+        return end_site;
     }
 
     void write_motion() {

@@ -17,6 +17,7 @@
 
 #include "core/fk.h"
 #include "core/io/atomic_file.h"
+#include "core/io/json_limits.h"
 #include "core/io/text_scanner.h"
 
 namespace motex {
@@ -56,6 +57,9 @@ Quat shortest_slerp(const Quat& a, Quat b, double t) {
 constexpr double kScaleTolerance = 1e-3;     // relative departure from unit scale we ignore silently
 constexpr double kMovingTolerance = 1e-5;    // translation change (file units) that counts as animated
 constexpr long long kMaxSampledFrames = 10'000'000;
+// Sampled joint transforms (frames x joints): about 100 bytes each while importing, so this
+// bounds the import near 1.7 GB however long and wide a two-key animation claims to be.
+constexpr long long kMaxSampledJointFrames = 1LL << 24;
 
 // ---------------------------------------------------------------------------------------
 // Import.
@@ -352,13 +356,56 @@ Rigid joint_local(const JointLayout& layout, const std::vector<Rigid>& globals, 
     return parent < 0 ? own : relative(globals[layout.node_of_joint[parent]], own);
 }
 
-Result<tinygltf::Model> read_model(const std::string& path, std::vector<std::string>& warnings) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return make_error(path, "cannot open file: no such file");
-    std::string bytes;
-    if (Status read = read_text_file(path, bytes); !read) return read.error();
+// The JSON text of a .gltf, or the JSON chunk of a .glb (as far as the bytes hold it).
+std::string_view json_text(std::string_view bytes, bool binary) {
+    if (!binary) return bytes;
+    constexpr size_t kHeader = 12, kChunkHeader = 8;
+    if (bytes.size() < kHeader + kChunkHeader) return {};
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + kHeader, sizeof length);
+    return bytes.substr(kHeader + kChunkHeader, length);
+}
 
+// Size checks before tinygltf allocates anything (its JSON conversion recurses on nesting).
+std::optional<Error> check_model_size(std::string_view bytes, const std::string& path, bool binary) {
+    if (bytes.size() > std::numeric_limits<unsigned int>::max())
+        return make_error(path, "expected a glTF file below 4 GB, got " + std::to_string(bytes.size()) + " bytes");
+    const std::string_view json = json_text(bytes, binary);
+    if (const std::optional<size_t> at = json_too_deep_at(json)) {
+        const size_t offset = *at + size_t(json.data() - bytes.data());
+        return make_error(path, "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep (at byte " +
+                                    std::to_string(offset) + ")");
+    }
+    return std::nullopt;
+}
+
+// External buffers: regular files only (a FIFO or a device would block or never end), no
+// larger than the limit read_text_file applies to the glTF itself.
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (err) *err += "cannot read buffer file " + path + ": not a regular file\n";
+        return false;
+    }
+    std::string bytes;
+    if (Status read = read_text_file(path, bytes); !read) {
+        if (err) *err += read.error().to_string() + "\n";
+        return false;
+    }
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+}
+
+bool external_file_exists(const std::string& path, void*) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+
+Result<tinygltf::Model> read_model(std::string_view bytes, const std::string& path, std::vector<std::string>& warnings) {
+    const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    if (std::optional<Error> e = check_model_size(bytes, path, binary)) return *e;
     tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&external_file_exists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile, nullptr});
     // Textures are of no use to a skeleton; skip decoding them.
     loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                              void*) { return true; },
@@ -366,7 +413,6 @@ Result<tinygltf::Model> read_model(const std::string& path, std::vector<std::str
     tinygltf::Model model;
     std::string err, warn;
     const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                          static_cast<unsigned int>(bytes.size()), base_dir)
                            : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
@@ -438,9 +484,17 @@ Motion build_motion(const tinygltf::Model& model, const JointLayout& layout, con
 }  // namespace
 
 Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& options) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return make_error(path, "cannot open file: no such file");
+    std::string bytes;
+    if (Status read = read_text_file(path, bytes); !read) return read.error();
+    return parse_gltf(bytes, path, options);
+}
+
+Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const GltfImportOptions& options) {
     if (!(options.fps > 0.0) || !std::isfinite(options.fps)) return make_error(path, "expected a positive sampling rate (fps)");
     std::vector<std::string> warnings;
-    Result<tinygltf::Model> loaded = read_model(path, warnings);
+    Result<tinygltf::Model> loaded = read_model(bytes, path, warnings);
     if (!loaded) return loaded.error();
     const tinygltf::Model& model = loaded.value();
 
@@ -471,6 +525,11 @@ Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& optio
     if (span_frames > double(kMaxSampledFrames)) return make_error(path, "expected an animation shorter than 10 million frames at this fps");
     // Key times are floats: a last key a hundredth of a frame short still counts as that frame.
     const int frame_count = static_cast<int>(std::floor(span_frames + 0.01)) + 1;
+    const long long joint_frames = (long long)frame_count * (long long)layout.node_of_joint.size();
+    if (joint_frames > kMaxSampledJointFrames)
+        return make_error(path, "expected at most " + std::to_string(kMaxSampledJointFrames) + " sampled joint transforms, got " +
+                                    std::to_string(frame_count) + " frames x " + std::to_string(layout.node_of_joint.size()) +
+                                    " joints (lower the fps?)");
 
     std::vector<NodeTrs> rest(model.nodes.size());
     for (size_t n = 0; n < model.nodes.size(); ++n) rest[n] = rest_trs(model.nodes[n]);

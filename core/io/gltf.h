@@ -1,6 +1,7 @@
 #pragma once
 // glTF 2.0 skin animations, through tinygltf (the only file that includes it is gltf.cpp).
 #include <string>
+#include <string_view>
 
 #include "core/error.h"
 #include "core/motion.h"
@@ -14,6 +15,9 @@ struct GltfImportOptions {
 };
 
 Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& options = {});
+// The same from the file's bytes (glTF JSON text or GLB) already in memory: `path` names the
+// input in errors, and its folder is where relative buffer URIs are looked up.
+Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const GltfImportOptions& options = {});
 
 // Writes .gltf (+ a .bin beside it) or .glb, chosen by the extension: one node per joint,
 // a skin, a skinned bone mesh, one animation. Converted to metres and Y up. Atomic.

@@ -81,7 +81,8 @@ bool parse_double(std::string_view token, double& out) {
     const char* first = token.data();
     const char* last = token.data() + token.size();
     if (*first == '+') ++first;  // fast_float rejects a leading '+', real files have none but be kind
-    if (first == last) return false;
+    // One sign only: "+-0" is not a number (fast_float would read the "-0" left after the '+').
+    if (first == last || (first != token.data() && (*first == '-' || *first == '+'))) return false;
     double value = 0.0;
     const auto result = fast_float::from_chars(first, last, value);
     if (result.ec != std::errc() || result.ptr != last || !std::isfinite(value)) return false;
@@ -134,6 +135,19 @@ Status read_text_file(const std::string& path, std::string& out, size_t max_byte
     out.assign(static_cast<size_t>(size), '\0');
     if (size > 0 && !in.read(out.data(), size)) return make_error(path, "cannot read file");
     return Ok{};
+}
+
+TextLocation location_of(std::string_view text, size_t offset) {
+    TextLocation where;
+    for (size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++where.line;
+            where.column = 1;
+        } else {
+            ++where.column;
+        }
+    }
+    return where;
 }
 
 }  // namespace motex

@@ -13,6 +13,10 @@ struct TextLocation {
     int column = 1;
 };
 
+// Line and column (1-based) of byte `offset` of `text`, e.g. for a JSON parser's error offset.
+// LF ends a line.
+TextLocation location_of(std::string_view text, size_t offset);
+
 class TextScanner {
 public:
     TextScanner(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)) {}

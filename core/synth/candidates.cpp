@@ -68,15 +68,26 @@ int run_limit(int max_run, double fps) {
     return max_run > 0 ? max_run : std::max(1, static_cast<int>(std::lround(0.5 * fps)));
 }
 
-std::pair<int, int> excluded_range(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
-                                   int max_run, int neighborhood) {
-    if (run < max_run || source < 0) return {0, 0};
-    const int continuation = source + 1;
-    const int clip = stacked.row_clip[source];
+std::pair<int, int> ReplayGuard::banned(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
+                                        int max_run, int neighborhood) {
+    if (m_frames_left > 0) {
+        ++m_center;
+        --m_frames_left;
+    } else if (source >= 0) {
+        const int continuation = source + 1;
+        const bool clip_ends =
+            continuation >= stacked.row_count() || stacked.row_clip[continuation] != stacked.row_clip[source];
+        if (run < max_run && !clip_ends) return {0, 0};
+        m_center = continuation;
+        m_clip = stacked.row_clip[source];
+        m_frames_left = neighborhood - 1;
+    } else {
+        return {0, 0};
+    }
     for (const CandidateSegment& s : candidates.segments) {
-        if (s.clip != clip) continue;
-        const int lo = std::max(s.first_row, continuation - neighborhood + 1);
-        const int hi = std::min(s.first_row + s.length, continuation + neighborhood);
+        if (s.clip != m_clip) continue;
+        const int lo = std::max(s.first_row, m_center - neighborhood + 1);
+        const int hi = std::min(s.first_row + s.length, m_center + neighborhood);
         if (lo >= hi || hi - lo >= candidates.count()) return {0, 0};  // nothing else to take
         return {s.first_candidate + (lo - s.first_row), s.first_candidate + (hi - s.first_row)};
     }

@@ -58,12 +58,25 @@ int draw_seed_start(std::mt19937_64& rng, const StackedInputs& stacked, int bloc
 // The run limit: max_run when > 0, else half a second at `fps` (at least one frame).
 int run_limit(int max_run, double fps);
 
-// Candidates [begin, end) a channel (or unit) may not take now: once it has copied
-// `max_run` consecutive frames ending at stacked row `source`, those within `neighborhood`
-// frames of its continuation. {0, 0} when the run is shorter, source < 0, or nothing else
-// would be left to take.
-std::pair<int, int> excluded_range(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
-                                   int max_run, int neighborhood);
+// Keeps one channel (or unit) from replaying the input. Its neighbourhood is a copy, so the
+// continuation of what it copied matches at distance 0: once it has copied `max_run`
+// consecutive frames, or reached the last frame of its clip (whose own window then matches
+// best, freezing the pose), the place it would continue from is banned for the next
+// `neighborhood` frames, the banned place moving on with time, so the channel makes a real
+// jump rather than returning a frame later.
+class ReplayGuard {
+public:
+    // Candidates [begin, end) the next pick may not take, given the stacked row copied last
+    // (`source`, -1: none) and the length of the run ending there. Call once per output frame.
+    // {0, 0} when nothing is banned or nothing else would be left to take.
+    std::pair<int, int> banned(const Candidates& candidates, const StackedInputs& stacked, int source, int run,
+                               int max_run, int neighborhood);
+
+private:
+    int m_center = -1;  // stacked row of the banned continuation now
+    int m_clip = -1;
+    int m_frames_left = 0;
+};
 
 // The checks both methods make on their common parameters: empty when they are in range,
 // else the problem ("expected ...").

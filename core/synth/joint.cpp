@@ -114,6 +114,7 @@ public:
         m_out_source.setConstant(m_p.frames, m_unit_count, -1);
         m_source.assign(static_cast<std::size_t>(m_unit_count), -1);
         m_run.assign(static_cast<std::size_t>(m_unit_count), 0);
+        m_guard.assign(static_cast<std::size_t>(m_unit_count), ReplayGuard{});
         const int rows = m_in.row_count();
         m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(rows, m_unit_count));
         place_seed_block();
@@ -234,7 +235,7 @@ private:
         bool jumped = false;
         std::vector<int> chosen(static_cast<std::size_t>(m_unit_count));
         for (int u = 0; u < m_unit_count; ++u) {
-            const auto [ex_begin, ex_end] = excluded_range(m_cand, m_in, m_source[u], m_run[u], m_max_run, m_n);
+            const auto [ex_begin, ex_end] = m_guard[u].banned(m_cand, m_in, m_source[u], m_run[u], m_max_run, m_n);
             const double* d = m_D.col(u).data();
             double best = std::numeric_limits<double>::infinity();
             for (int k = 0; k < candidates; ++k)
@@ -287,6 +288,7 @@ private:
     StackedInputs m_in;
     Candidates m_cand;
     std::vector<int> m_source, m_run, m_picks;
+    std::vector<ReplayGuard> m_guard;  // per unit
     std::vector<double> m_hint, m_angles;  // write_unit's scratch: one joint's channels
     Eigen::MatrixXd m_weights, m_wt, m_E, m_D;
     Eigen::VectorXd m_g, m_spread;

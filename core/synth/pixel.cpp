@@ -1,30 +1,22 @@
 #include "core/synth/pixel.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <functional>
-#include <limits>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <utility>
 
 #include "core/analysis/correlation.h"
 #include "core/synth/candidates.h"
+#include "core/synth/pixel_search.h"
 
 namespace motex {
 
 namespace {
 
-// Bound on the double rounding error of one distance relative to the magnitude of the terms
-// it sums (about 1e-14 for n + columns + 10 operations); 1e-9 leaves a wide safety factor.
-constexpr double kDoubleErrorScale = 1e-9;
-// Unit roundoff of float: the fast path's sums run in float (half the memory traffic, twice
-// the SIMD lanes of double) and are checked against a bound built from it.
-constexpr double kFloatUnit = 0x1.0p-24;
+using pixel_detail::NeighbourList;
 
 std::string check_params(const std::vector<Texture>& inputs, const PixelParams& p) {
     if (inputs.empty()) return "expected at least one input texture";
@@ -51,8 +43,8 @@ std::string check_params(const std::vector<Texture>& inputs, const PixelParams& 
 
 // Column weights w_xy of the neighbourhood, as a dense matrix and per-row lists.
 struct Neighbours {
-    Eigen::MatrixXd weights;                              // columns x columns
-    std::vector<std::vector<std::pair<int, double>>> of;  // of[x]: (y, w_xy > 0), y increasing
+    Eigen::MatrixXd weights;         // columns x columns
+    std::vector<NeighbourList> of;   // of[x]: (y, w_xy > 0), y increasing
 };
 
 Neighbours make_neighbours(const Eigen::MatrixXd& weights) {
@@ -72,64 +64,6 @@ Eigen::MatrixXd physical_weights(int columns, int radius) {
     return w;
 }
 
-// Runs job(part) for part = 0..parts-1 on each call of run(), part 0 on the caller and the
-// others on threads kept alive between calls (a frame's work is ~0.1 ms: starting threads
-// per frame would cost more). The parts write disjoint data; run() returns when all are done.
-class PartWorkers {
-public:
-    PartWorkers() = default;
-    PartWorkers(const PartWorkers&) = delete;
-    PartWorkers& operator=(const PartWorkers&) = delete;
-    ~PartWorkers() { stop(); }
-
-    // False (and no threads left) when the system refuses a thread: the caller runs alone.
-    template <class Job>
-    bool start(int parts, Job job) {
-        m_job = std::move(job);
-        try {
-            for (int part = 1; part < parts; ++part) m_threads.emplace_back([this, part] { serve(part); });
-        } catch (const std::system_error&) {
-            stop();
-            return false;
-        }
-        return true;
-    }
-
-    void run() {
-        m_remaining.store(static_cast<int>(m_threads.size()));
-        m_generation.fetch_add(1);
-        m_generation.notify_all();
-        m_job(0);
-        for (int left = m_remaining.load(); left != 0; left = m_remaining.load()) m_remaining.wait(left);
-    }
-
-private:
-    void serve(int part) {
-        unsigned seen = 0;
-        for (;;) {
-            m_generation.wait(seen);  // futex wait after a short spin (libstdc++)
-            seen = m_generation.load();
-            if (m_stop.load()) return;
-            m_job(part);
-            if (m_remaining.fetch_sub(1) == 1) m_remaining.notify_one();
-        }
-    }
-
-    void stop() {
-        m_stop.store(true);
-        m_generation.fetch_add(1);
-        m_generation.notify_all();
-        for (std::thread& t : m_threads) t.join();
-        m_threads.clear();
-    }
-
-    std::function<void(int)> m_job;
-    std::vector<std::thread> m_threads;
-    std::atomic<unsigned> m_generation{0};
-    std::atomic<int> m_remaining{0};
-    std::atomic<bool> m_stop{false};
-};
-
 // The synthesis state shared by the fast path and the brute-force reference. Both make their
 // choices through choose(), from distances computed by the definition's double sums: the
 // reference for every candidate, the fast path only for those its bound cannot rule out. So
@@ -147,6 +81,8 @@ public:
         m_in = stack_inputs(m_inputs);
         make_weights();
         m_cand = list_candidates(m_in, m_n);
+        m_candidate_of_row.assign(static_cast<std::size_t>(m_in.row_count()), -1);
+        for (int k = 0; k < m_cand.count(); ++k) m_candidate_of_row[static_cast<std::size_t>(m_cand.row[k])] = k;
         m_g = gaussian_lag_weights(m_n);
         m_max_run = run_limit(m_p.max_run, m_inputs.front().fps);
         m_out.values.resize(m_p.frames, m_columns);
@@ -155,10 +91,13 @@ public:
         m_source.assign(static_cast<std::size_t>(m_columns), -1);
         m_run.assign(static_cast<std::size_t>(m_columns), 0);
         m_pending.assign(static_cast<std::size_t>(m_columns), -1);
+        m_guard.assign(static_cast<std::size_t>(m_columns), ReplayGuard{});
+        m_excluded.assign(static_cast<std::size_t>(m_columns), {0, 0});
         place_seed_block();
         if (!m_p.reference) prepare_fast_path();
         for (int t = m_n; t < m_p.frames; ++t) {
             m_t = t;
+            ban_replays();
             if (m_p.reference)
                 reference_frame();
             else
@@ -197,33 +136,58 @@ private:
     }
 
     // --- the choice, shared by both paths -----------------------------------------------------
-    std::pair<int, int> excluded(int x) const {
-        return excluded_range(m_cand, m_in, m_source[x], m_run[x], m_max_run, m_n);
-    }
-
-    // The Gaussian-weighted window distance of channel y alone (plain scan of the definition).
-    double channel_distance(int y, int k) const {
-        const int row = m_cand.row[k];
-        double sum = 0.0;
-        for (int i = 1; i <= m_n; ++i) {
-            const double d = m_zout(m_t - i, y) - m_in.z(row - i, y);
-            sum += m_g[i - 1] * (d * d);
-        }
-        return sum;
+    // Each channel's banned candidates for this frame (ReplayGuard), once per frame.
+    void ban_replays() {
+        for (int x = 0; x < m_columns; ++x)
+            m_excluded[x] = m_guard[x].banned(m_cand, m_in, m_source[x], m_run[x], m_max_run, m_n);
     }
 
     // D_x for candidate k as written: summed over all of x's neighbours in increasing y.
     double reference_distance(int x, int k) const {
         double sum = 0.0;
-        for (const auto& [y, w] : m_nb.of[x]) sum += w * channel_distance(y, k);
+        const int row = m_cand.row[k];
+        for (const auto& [y, w] : m_nb.of[x])
+            sum += w * pixel_detail::channel_window_distance(m_zout, m_t, m_in.z, row, y, m_g);
         return sum;
     }
 
     double threshold_of(double best) const { return (1.0 + m_p.epsilon) * best; }
 
     // Draws one of `picks` (candidates within the threshold, increasing) for channel x.
+    // Coherence (Ashikhmin 2001): when the continuation of what x copied last is among the
+    // picks, x takes it; otherwise a seeded draw among the picks. Without it a channel whose
+    // window is no exact copy draws among near-equal neighbouring frames every frame and
+    // jitters back and forth (every frame a seam).
     void choose(int x, const std::vector<int>& picks) {
-        const int k = picks[draw_index(m_rng, picks.size())];
+        const int next = continuation_candidate(x);
+        if (next >= 0 && std::binary_search(picks.begin(), picks.end(), next)) {
+            take(x, next);
+            return;
+        }
+        take(x, picks[draw_index(m_rng, picks.size())]);
+    }
+
+    // choose() among every candidate outside x's excluded range, without listing them.
+    void choose_any_allowed(int x) {
+        const auto [ex_begin, ex_end] = m_excluded[x];
+        const int next = continuation_candidate(x);
+        if (next >= 0 && (next < ex_begin || next >= ex_end)) {
+            take(x, next);
+            return;
+        }
+        const int skipped = ex_end - ex_begin;
+        const int i = static_cast<int>(draw_index(m_rng, static_cast<std::size_t>(m_cand.count() - skipped)));
+        take(x, i < ex_begin ? i : i + skipped);
+    }
+
+    // The candidate that continues x's source in its clip, or -1.
+    int continuation_candidate(int x) const {
+        const int source = m_source[x];
+        if (source < 0 || source + 1 >= m_in.row_count() || m_in.row_clip[source + 1] != m_in.row_clip[source]) return -1;
+        return m_candidate_of_row[static_cast<std::size_t>(source + 1)];
+    }
+
+    void take(int x, int k) {
         const int row = m_cand.row[k];
         const bool continues =
             m_source[x] >= 0 && row == m_source[x] + 1 && m_in.row_clip[row] == m_in.row_clip[m_source[x]];
@@ -245,7 +209,7 @@ private:
     void reference_frame() {
         const int candidates = m_cand.count();
         for (int x = 0; x < m_columns; ++x) {
-            const auto [ex_begin, ex_end] = excluded(x);
+            const auto [ex_begin, ex_end] = m_excluded[x];
             m_scored.clear();
             for (int k = 0; k < candidates; ++k) {
                 if (k >= ex_begin && k < ex_end) continue;
@@ -261,289 +225,25 @@ private:
         }
     }
 
-    // --- fast path ----------------------------------------------------------------------------
-    // Per frame, in float: the windowed distance of every varying channel y to every
-    // candidate k at once,
-    //   E(k, y) = S(k, y) + A(y) - 2 C(k, y),
-    // with S the inputs' Gaussian-weighted window sums of squares (precomputed), A the output
-    // window's and C the cross term (n shifted column sums: sliding dot products); then
-    // D = E W^T (one matrix product, or sparse sums for physical and top-k weights). A
-    // constant channel adds exactly 0 to every distance (its copies equal its input), so it
-    // is left out of both sums; a channel whose neighbours are all constant ties everywhere.
-    // |D - exact| is bounded (see margin_scale()); the candidates the bound cannot place
-    // are rescored with the double sums of the definition, so the choice is the reference's.
+    // --- fast path (core/synth/pixel_search.h) ------------------------------------------------
     void prepare_fast_path() {
-        for (int y = 0; y < m_columns; ++y)
-            if (m_in.z.col(y).maxCoeff() > m_in.z.col(y).minCoeff()) m_varying.push_back(y);
-        const int varying = static_cast<int>(m_varying.size());
-        m_slot.assign(static_cast<std::size_t>(m_columns), -1);
-        for (int j = 0; j < varying; ++j) m_slot[m_varying[j]] = j;
-        // Targets: channels with a varying neighbour (the others' distances are all 0).
-        m_target.assign(static_cast<std::size_t>(m_columns), -1);
-        m_of_varying.resize(static_cast<std::size_t>(m_columns));
-        long long nonzeros = 0;
-        int targets = 0;
-        for (int x = 0; x < m_columns; ++x) {
-            for (const auto& [y, w] : m_nb.of[x])
-                if (m_slot[y] >= 0) m_of_varying[x].emplace_back(y, w);
-            if (m_of_varying[x].empty()) continue;
-            m_target[x] = targets++;
-            nonzeros += static_cast<long long>(m_of_varying[x].size());
-        }
-        const int candidates = m_cand.count();
-        m_zf = m_in.z.cast<float>();
-        Eigen::MatrixXd s = Eigen::MatrixXd::Zero(candidates, varying);
-        for (int j = 0; j < varying; ++j)
-            for (const CandidateSegment& seg : m_cand.segments)
-                for (int i = 1; i <= m_n; ++i)
-                    s.col(j).segment(seg.first_candidate, seg.length) +=
-                        m_g[i - 1] * m_in.z.col(m_varying[j]).segment(seg.first_row - i, seg.length).array().square().matrix();
-        m_S = s.cast<float>();
-        m_S_max = s.colwise().maxCoeff().transpose();
-        m_wt.setZero(varying, targets);
-        m_w_varying.setZero(m_columns, varying);
-        for (int x = 0; x < m_columns; ++x)
-            for (const auto& [y, w] : m_of_varying[x]) {
-                if (m_target[x] >= 0) m_wt(m_slot[y], m_target[x]) = static_cast<float>(w);
-                m_w_varying(x, m_slot[y]) = w;
-            }
-        m_dense = nonzeros * 4 > static_cast<long long>(targets) * varying;
-        m_E.resize(candidates, varying);
-        m_D.resize(candidates, targets);
-        m_cache.resize(candidates, m_columns);
-        m_stamp.setConstant(candidates, m_columns, -1);
-        m_A.resize(varying);
-        m_coef.resize(m_n, varying);
-        m_parts = worker_count(candidates);
-        if (m_parts > 1) {
-            m_workers_started = m_workers.start(m_parts, [this](int part) {
-                const auto [begin, end] = part_rows(part);
-                distances_of_rows(begin, end);
-            });
-            if (!m_workers_started) m_parts = 1;
-        }
-        m_margin.resize(m_columns);
-        m_error_scale = margin_scale(nonzeros > 0 ? static_cast<int>(m_dense ? varying : max_neighbours()) : 0);
-    }
-
-    // Threads for the distances: params.threads (0: the hardware's), at most one per 128
-    // candidates (fewer rows do not pay for the hand-over).
-    int worker_count(int candidates) const {
-        const int wanted = m_p.threads > 0 ? m_p.threads : static_cast<int>(std::thread::hardware_concurrency());
-        return std::clamp(std::min(wanted, candidates / 128), 1, 64);
-    }
-
-    int max_neighbours() const {
-        std::size_t most = 0;
-        for (const auto& of : m_of_varying) most = std::max(most, of.size());
-        return static_cast<int>(most);
-    }
-
-    // |D_fast - D| <= scale * sum_y w_xy (A_y + S_y(k)): E's float sums have n + 3 terms of
-    // magnitude at most 2 (A + S) each, D adds `terms` of them, every input is rounded to
-    // float once; a factor of 4 on top, and the double sums' own error.
-    double margin_scale(int terms) const {
-        return 4.0 * (2.0 * m_n + 2.0 * terms + 20.0) * kFloatUnit + kDoubleErrorScale;
-    }
-
-    double cached_channel_distance(int y, int k) {
-        if (m_stamp(k, y) != m_t) {
-            m_stamp(k, y) = m_t;
-            m_cache(k, y) = channel_distance(y, k);
-        }
-        return m_cache(k, y);
-    }
-
-    // reference_distance() without the constant channels' exact zeros (x + 0.0 == x): the
-    // same double, bit for bit.
-    double exact_distance(int x, int k) {
-        double sum = 0.0;
-        for (const auto& [y, w] : m_of_varying[x]) sum += w * cached_channel_distance(y, k);
-        return sum;
-    }
-
-    // The lag coefficients 2 g_i o(t-i, y) and output window sums A(y) of this frame, then E
-    // and D for every candidate (split by candidate rows over the threads: each row's
-    // arithmetic is the same whichever thread does it), then the margins.
-    void window_distances() {
-        const int varying = static_cast<int>(m_varying.size());
-        for (int j = 0; j < varying; ++j) {
-            const int y = m_varying[j];
-            double a = 0.0;
-            for (int i = 1; i <= m_n; ++i) {
-                const double o = m_zout(m_t - i, y);
-                a += m_g[i - 1] * o * o;
-                m_coef(i - 1, j) = static_cast<float>(2.0 * m_g[i - 1] * o);
-            }
-            m_A(j) = a;
-        }
-        if (m_workers_started)
-            m_workers.run();
-        else
-            distances_of_rows(0, m_cand.count());
-        m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
-    }
-
-    // Candidates [begin, end) of this thread's part, on 16-float boundaries (separate cache
-    // lines in every column).
-    std::pair<int, int> part_rows(int part) const {
-        const int blocks = (m_cand.count() + 15) / 16;
-        const auto edge = [&](int p) { return std::min(m_cand.count(), 16 * (blocks * p / m_parts)); };
-        return {edge(part), edge(part + 1)};
-    }
-
-    // E and D rows [begin, end).
-    void distances_of_rows(int begin, int end) {
-        if (end <= begin) return;
-        const int varying = static_cast<int>(m_varying.size());
-        for (int j = 0; j < varying; ++j) {
-            const float af = static_cast<float>(m_A(j));
-            const float* z = m_zf.col(m_varying[j]).data();
-            const float* coef = m_coef.col(j).data();
-            for (const CandidateSegment& seg : m_cand.segments) {
-                const int lo = std::max(begin, seg.first_candidate);
-                const int hi = std::min(end, seg.first_candidate + seg.length);
-                if (lo >= hi) continue;
-                cross_window(z + seg.first_row + (lo - seg.first_candidate), m_S.col(j).data() + lo, af, coef,
-                             m_E.col(j).data() + lo, hi - lo);
-            }
-        }
-        const int rows = end - begin;
-        if (m_dense) {
-            m_D.middleRows(begin, rows).noalias() = m_E.middleRows(begin, rows) * m_wt;
-            return;
-        }
-        for (int x = 0; x < m_columns; ++x) {
-            if (m_target[x] < 0) continue;
-            auto d = m_D.col(m_target[x]).segment(begin, rows);
-            d.setZero();
-            for (const auto& [y, w] : m_of_varying[x])
-                d += static_cast<float>(w) * m_E.col(m_slot[y]).segment(begin, rows);
-        }
-    }
-
-    // e[k] = s[k] + a - sum_i coef[i-1] z[k - i]: one channel's window distances over one
-    // segment (z points at the segment's first candidate row).
-    // Blocks of 16 candidates run through all n lags in registers (the same operations in the
-    // same order per element as one pass per lag, without reloading e n times).
-    void cross_window(const float* z, const float* s, float a, const float* coef, float* e, int length) const {
-        constexpr int kBlock = 16;
-        using Block = Eigen::Array<float, kBlock, 1>;
-        int k = 0;
-        for (; k + kBlock <= length; k += kBlock) {
-            Block acc = Eigen::Map<const Block>(s + k) + a;
-            for (int i = 1; i <= m_n; ++i) acc -= coef[i - 1] * Eigen::Map<const Block>(z + k - i);
-            Eigen::Map<Block>(e + k) = acc;
-        }
-        for (; k < length; ++k) {
-            float acc = s[k] + a;
-            for (int i = 1; i <= m_n; ++i) acc -= coef[i - 1] * z[k - i];
-            e[k] = acc;
-        }
-    }
-
-    // The picks straight from the float distances, when the bound settles every candidate:
-    // the exact best lies in [lowest - margin, lowest + margin], so the threshold lies in
-    // [threshold_of(lowest - margin), threshold_of(lowest + margin)]; a candidate more than a
-    // margin below that range is surely in, one more than a margin above it surely out. The
-    // usual case (epsilon is a 10% band, the margin a few float ulps), and the same picks as
-    // the exact scan. False (m_picks unspecified) when some candidate needs its exact distance.
-    bool picks_without_rescoring(const float* d, float lowest, double margin, int ex_begin, int ex_end) {
-        // The bounds' own double rounding (relative 1e-16) is far inside this slack.
-        const double slack = margin + 1e-12 * std::abs(static_cast<double>(lowest));
-        const float surely_in = float_below(threshold_of(lowest - slack) - slack);
-        const double surely_out = threshold_of(lowest + slack) + slack;
-        collect_at_most(d, surely_out, ex_begin, ex_end);
-        m_picks.clear();
-        for (int k : m_near) {
-            if (d[k] >= surely_in) return false;  // between the bounds: needs its exact distance
-            m_picks.push_back(k);
-        }
-        return !m_picks.empty();
-    }
-
-    // The largest float <= v and the smallest float >= v, so float comparisons against them
-    // imply the double comparisons against v.
-    static float float_below(double v) {
-        const float f = static_cast<float>(v);
-        return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-    }
-    static float float_above(double v) {
-        const float f = static_cast<float>(v);
-        return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-    }
-
-    static float lowest_in(const float* d, int begin, int end) {
-        if (end <= begin) return std::numeric_limits<float>::infinity();
-        return Eigen::Map<const Eigen::ArrayXf>(d + begin, end - begin).minCoeff();
-    }
-
-    // Appends to `out` the k in [begin, end) with d[k] < bound, increasing; blocks of 64 with
-    // no such k (nearly all of them) are skipped with one SIMD minimum (several packets per
-    // block: Eigen reduces a block of one AVX-512 packet one float at a time).
-    static void collect_below(const float* d, int begin, int end, float bound, std::vector<int>& out) {
-        constexpr int kBlock = 64;
-        int k = begin;
-        for (; k + kBlock <= end; k += kBlock) {
-            if (Eigen::Map<const Eigen::Array<float, kBlock, 1>>(d + k).minCoeff() >= bound) continue;
-            for (int j = k; j < k + kBlock; ++j)
-                if (d[j] < bound) out.push_back(j);
-        }
-        for (; k < end; ++k)
-            if (d[k] < bound) out.push_back(k);
-    }
-
-    // The allowed candidates with d[k] <= bound, and maybe a few just above it (the float
-    // comparison is rounded outwards): increasing, into m_near.
-    void collect_at_most(const float* d, double bound, int ex_begin, int ex_end) {
-        const float above = std::nextafter(float_above(bound), std::numeric_limits<float>::infinity());
-        m_near.clear();
-        collect_below(d, 0, ex_begin, above, m_near);
-        collect_below(d, ex_end, m_cand.count(), above, m_near);
+        pixel_detail::SearchSetup setup;
+        setup.inputs = &m_in;
+        setup.candidates = &m_cand;
+        setup.neighbours = &m_nb.of;
+        setup.lag_weights = m_g;
+        setup.epsilon = m_p.epsilon;
+        setup.threads = m_p.threads;
+        m_search = std::make_unique<pixel_detail::FastPixelSearch>(std::move(setup));
     }
 
     void fast_frame() {
-        window_distances();
-        const int candidates = m_cand.count();
+        m_search->find_picks(m_zout, m_t, m_excluded, m_source, m_run, m_frame_picks);
         for (int x = 0; x < m_columns; ++x) {
-            const auto [ex_begin, ex_end] = excluded(x);
-            if (m_target[x] < 0) {  // every distance is exactly 0: every candidate ties
-                m_picks.clear();
-                for (int k = 0; k < candidates; ++k)
-                    if (k < ex_begin || k >= ex_end) m_picks.push_back(k);
-                choose(x, m_picks);
-                continue;
-            }
-            const float* d = m_D.col(m_target[x]).data();
-            const float lowest = std::min(lowest_in(d, 0, ex_begin), lowest_in(d, ex_end, candidates));
-            // |fast - exact| <= margin for every candidate. The exact minimum lies among the
-            // candidates within 2 margins of the fast one; then only the candidates within a
-            // margin of the threshold need their exact distance.
-            const double margin = 2.0 * m_margin(x) + 1e-300;
-            if (picks_without_rescoring(d, lowest, margin, ex_begin, ex_end)) {
-                choose(x, m_picks);
-                continue;
-            }
-            ++m_undecided;
-            // A candidate beyond near_best (or surely_out below) cannot be the best (or a
-            // pick); the few collected beyond it are judged exactly, which changes nothing.
-            collect_at_most(d, lowest + 2.0 * margin, ex_begin, ex_end);
-            double best = std::numeric_limits<double>::infinity();
-            for (int k : m_near) best = std::min(best, exact_distance(x, k));
-            m_rescored += static_cast<long long>(m_near.size());
-            const double threshold = threshold_of(best);
-            const double surely_in = threshold - margin, surely_out = threshold + margin;
-            collect_at_most(d, surely_out, ex_begin, ex_end);
-            m_picks.clear();
-            for (int k : m_near) {
-                if (d[k] < surely_in) {
-                    m_picks.push_back(k);
-                    continue;
-                }
-                ++m_rescored;
-                if (exact_distance(x, k) <= threshold) m_picks.push_back(k);
-            }
-            choose(x, m_picks);
+            if (m_search->ties_everywhere(x))
+                choose_any_allowed(x);
+            else
+                choose(x, m_frame_picks[x]);
         }
     }
 
@@ -558,12 +258,13 @@ private:
             (m_p.reference ? ", brute-force reference" : ""));
         m_out.notes.push_back("seed block: clip " + std::to_string(clip) + " frame " +
                               std::to_string(m_in.frame_of(m_seed_start)));
-        if (!m_p.reference && m_p.frames > m_n)
-            m_out.notes.push_back("rescored per sample: " + std::to_string(static_cast<double>(m_rescored) /
-                                                                           (double(m_p.frames - m_n) * m_columns)) +
-                                  ", rescoring samples: " +
-                                  std::to_string(static_cast<double>(m_undecided) /
-                                                 (double(m_p.frames - m_n) * m_columns)));
+        if (m_search && m_search->stats().samples > 0) {
+            const pixel_detail::SearchStats& s = m_search->stats();
+            const auto share = [](long long part, long long whole) { return std::to_string(double(part) / double(whole)); };
+            m_out.notes.push_back("fast search: exact distances per sample " + share(s.rescored, s.samples) +
+                                  ", samples rescored " + share(s.undecided, s.samples) +
+                                  ", candidate rows in the last stage " + share(s.rows_kept, s.rows_total));
+        }
     }
 
     const std::vector<Texture>& m_inputs;
@@ -575,33 +276,21 @@ private:
     int m_t = 0;
     int m_seed_start = 0;
     bool m_jumped = false;
-    long long m_rescored = 0;
-    long long m_undecided = 0;  // samples the float bound could not settle alone
-
     StackedInputs m_in;
     Candidates m_cand;
     Eigen::MatrixXd m_zout;  // output frames x columns, scaled like m_in.z
     Eigen::VectorXd m_g;
     Neighbours m_nb;
     MethodOutput m_out;
-    std::vector<int> m_source, m_run, m_pending, m_picks, m_near;
+    std::vector<int> m_source, m_run, m_pending, m_picks;
+    std::vector<int> m_candidate_of_row;  // stacked row -> candidate, or -1
     std::vector<std::pair<int, double>> m_scored;
 
     // fast path
-    std::vector<int> m_varying;  // channels that vary over the inputs
-    std::vector<int> m_slot;     // column -> index in m_varying, or -1
-    std::vector<int> m_target;   // column -> column of m_D, or -1 (no varying neighbour)
-    std::vector<std::vector<std::pair<int, double>>> m_of_varying;  // m_nb.of without constant channels
-    Eigen::MatrixXf m_zf, m_S, m_E, m_D, m_wt;
-    Eigen::MatrixXf m_coef;  // n x varying: 2 g_i o(t-i, y) of this frame
-    int m_parts = 1;
-    bool m_workers_started = false;
-    PartWorkers m_workers;  // last member: its threads stop before the data they use goes
-    Eigen::MatrixXd m_cache, m_w_varying;
-    Eigen::MatrixXi m_stamp;
-    Eigen::VectorXd m_S_max, m_A, m_margin;
-    double m_error_scale = 0.0;
-    bool m_dense = true;
+    std::unique_ptr<pixel_detail::FastPixelSearch> m_search;
+    std::vector<ReplayGuard> m_guard;             // per column
+    std::vector<std::pair<int, int>> m_excluded;  // per column, this frame
+    std::vector<std::vector<int>> m_frame_picks;  // per column, this frame
 };
 
 }  // namespace

@@ -112,7 +112,7 @@ TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view",
 
 TEST_CASE("the camera follows the walker from the first frame to the last", "[app][screenshot]") {
     const std::string dir = scratch_dir("app-screenshot-follow");
-    for (const char* frame : {"0", "517"}) {
+    for (const char* frame : {"0", "516"}) {  // 517 frames: the app leaves out the T-pose frame
         const std::string png = dir + "/frame" + frame + ".png";
         const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --size 640x480 --frame " + frame + " " +
                                         shell_quote(mocap("cmu-bvh/motion-viewer/07_05.bvh")));

@@ -17,15 +17,17 @@ using namespace motex::test;
 
 namespace {
 
-const std::string kWalk = mocap("cmu-bvh/motion-viewer/07_05.bvh");  // 518 frames at 120 fps
+// 518 frames at 120 fps in the file; the app leaves out the first (a synthetic T-pose): 517.
+const std::string kWalk = mocap("cmu-bvh/motion-viewer/07_05.bvh");
 
-// Writes `lines` to DIR/NAME and runs it; the autosave lives in DIR/state.
+// Writes `lines` to DIR/NAME and runs it; the autosave lives in DIR/state, the settings
+// (recent files) in DIR/config.
 CommandResult run_script(const std::string& dir, const std::string& name, const std::string& lines,
                          const std::string& flags = "") {
     const std::string script = dir + "/" + name;
     REQUIRE(write_file_atomic(script, lines));
     return run_app("--script " + shell_quote(script) + " --size 640x400 " + flags,
-                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
+                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
 }
 
 // A path as a script word (the script reader takes double quotes, not the shell's).
@@ -126,8 +128,9 @@ TEST_CASE("the ruler shows the stride marks in a scripted screenshot", "[app][sc
     REQUIRE(plain.width == 640);
     REQUIRE(marked.height == 400);
     CHECK(ruler_mark_pixels(plain) == 0);
-    // Four detected marks, each a line across the 20 px ruler (measured: 88 pixels at 640x400).
-    CHECK(ruler_mark_pixels(marked) >= 4 * 20);
+    // Three detected marks (135, 322, 507 as motex-cli analyze), each a line across the 20 px
+    // ruler (measured: 66 pixels at 640x400).
+    CHECK(ruler_mark_pixels(marked) >= 3 * 20);
 }
 
 // The synthesized walk's green bones (app/viewport_panel.h), anywhere in the picture.
@@ -217,7 +220,9 @@ TEST_CASE("an exported trimmed clip re-imports with core's loader", "[app][scrip
                                        "export " + quoted(dir + "/in_place.glb") + "\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
-    Result<Motion> source = load_motion(kWalk);
+    LoadOptions as_the_app;
+    as_the_app.drop_synthetic_rest_frame = true;
+    Result<Motion> source = load_motion(kWalk, as_the_app);
     Result<Motion> trimmed = load_motion(dir + "/trimmed.bvh");
     Result<Motion> in_place = load_motion(dir + "/in_place.bvh");
     REQUIRE(source);

@@ -5,3 +5,6 @@ target_compile_definitions(bench_synth PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DI
 add_executable(bench_patch bench_patch.cpp)
 target_link_libraries(bench_patch PRIVATE motex_core motex_warnings)
 target_compile_definitions(bench_patch PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")
+add_executable(bench_memory bench_memory.cpp)
+target_link_libraries(bench_memory PRIVATE motex_core motex_warnings)
+target_compile_definitions(bench_memory PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")

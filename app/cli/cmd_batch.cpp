@@ -1,0 +1,304 @@
+// `motex-cli batch`: synthesize from every clip of folders or files, one clip at a time, for
+// pipelines that run unattended over thousands of clips. A clip that fails is reported and
+// the batch goes on. Each clip's motion, result and metrics live only while it is processed,
+// so memory stays flat however many clips there are (the CSV shows VmRSS after each clip).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+
+#include "app/cli/commands.h"
+#include "app/cli/quality.h"
+#include "core/io/atomic_file.h"
+#include "core/synth/patch.h"
+#include "core/synth/synthesis.h"
+
+namespace motex::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BatchOptions {
+    std::vector<std::string> inputs;  // files and folders
+    std::string asf;
+    double fps = 0.0;
+    bool keep_rest_frame = false;
+    std::string method = "patch";
+    SynthesisSettings settings;
+    double seconds = 0.0;
+    std::string out_dir;
+    std::string format = "bvh";
+    std::string report_csv;
+    int jobs = 1;
+};
+
+// One clip's outcome: a CSV row.
+struct ClipRow {
+    std::string file;
+    std::string output;  // empty when the clip failed
+    std::string error;   // empty when it succeeded
+    int frames_in = 0;
+    int frames_out = 0;
+    std::optional<double> skate_input, skate_before, skate_after, coverage;
+    double ms = 0.0;
+    double rss_mb = 0.0;
+    double peak_rss_mb = 0.0;
+};
+
+// ---- memory -------------------------------------------------------------------------
+
+// VmRSS and VmHWM (the peak so far) of this process, in MB; 0 where /proc does not say.
+struct ProcessMemory {
+    double rss_mb = 0.0;
+    double peak_rss_mb = 0.0;
+};
+
+ProcessMemory process_memory() {
+    ProcessMemory memory;
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+        const auto kilobytes = [&](const char* key) { return std::atof(line.c_str() + std::strlen(key)) / 1024.0; };
+        if (line.rfind("VmRSS:", 0) == 0) memory.rss_mb = kilobytes("VmRSS:");
+        else if (line.rfind("VmHWM:", 0) == 0) memory.peak_rss_mb = kilobytes("VmHWM:");
+    }
+    return memory;
+}
+
+// ---- finding the clips -------------------------------------------------------------
+
+std::string lower_extension(const fs::path& path) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+bool is_clip_file(const fs::path& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".bvh" || ext == ".amc" || ext == ".gltf" || ext == ".glb";
+}
+
+// Every clip under the inputs: a folder gives its clip files (recursively, sorted), a file is
+// taken as given (its load says if it is not a motion). A missing input is kept, to fail.
+std::vector<std::string> collect_clips(const std::vector<std::string>& inputs) {
+    std::vector<std::string> clips;
+    for (const std::string& input : inputs) {
+        std::error_code ec;
+        if (!fs::is_directory(input, ec)) {
+            clips.push_back(input);
+            continue;
+        }
+        std::vector<std::string> found;
+        const auto options = fs::directory_options::follow_directory_symlink | fs::directory_options::skip_permission_denied;
+        for (fs::recursive_directory_iterator it(input, options, ec), end; !ec && it != end; it.increment(ec))
+            if (it->is_regular_file(ec) && is_clip_file(it->path())) found.push_back(it->path().string());
+        std::sort(found.begin(), found.end());
+        clips.insert(clips.end(), found.begin(), found.end());
+    }
+    return clips;
+}
+
+// OUT/<stem>.<format>, with "-2", "-3", ... where two clips share a stem.
+std::vector<std::string> output_paths(const std::vector<std::string>& clips, const BatchOptions& options) {
+    std::vector<std::string> outputs;
+    std::set<std::string> taken;
+    for (const std::string& clip : clips) {
+        const std::string stem = fs::path(clip).stem().string();
+        std::string name = stem;
+        for (int n = 2; !taken.insert(name).second; ++n) name = stem + "-" + std::to_string(n);
+        outputs.push_back((fs::path(options.out_dir) / (name + "." + options.format)).string());
+    }
+    return outputs;
+}
+
+// ---- one clip ----------------------------------------------------------------------
+
+std::optional<double> skate_ratio(const MotionMetrics& metrics) {
+    if (!metrics.skate) return std::nullopt;
+    return metrics.skate->ratio;
+}
+
+// Loads, synthesizes and saves one clip; everything it allocates is freed on return.
+Status synthesize_clip(const BatchOptions& options, const std::string& file, const std::string& output, ClipRow& row) {
+    Result<Motion> clip = load_motion(file, LoadOptions{options.asf, options.fps, !options.keep_rest_frame});
+    if (!clip) return clip.error();
+    row.frames_in = clip->frame_count();
+    SynthesisSettings settings = options.settings;
+    if (options.seconds > 0.0) settings.frames = static_cast<int>(std::lround(options.seconds * clip->fps));
+    const std::vector<Motion> clips = {std::move(*clip)};
+    Result<SynthesisResult> result = synthesize(clips, settings);
+    if (!result) return make_error(file, result.error().message);
+    if (Status saved = save_motion(result->motion, output); !saved) return saved;
+    row.output = output;
+    row.frames_out = result->motion.frame_count();
+    row.skate_input = skate_ratio(compute_metrics(clips.front()));
+    const MotionMetrics metrics = output_metrics(clips, *result);
+    row.skate_after = skate_ratio(metrics);
+    row.skate_before = result->cleanup ? std::optional<double>(result->cleanup->before.ratio) : row.skate_after;
+    if (metrics.coverage) row.coverage = metrics.coverage->ratio;
+    return Ok{};
+}
+
+ClipRow process_clip(const BatchOptions& options, const std::string& file, const std::string& output) {
+    ClipRow row;
+    row.file = file;
+    const auto start = std::chrono::steady_clock::now();
+    if (Status done = synthesize_clip(options, file, output, row); !done) {
+        Error error = done.error();
+        if (error.file.empty()) error.file = file;
+        row.error = error.to_string();
+        row.output.clear();
+    }
+    row.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const ProcessMemory memory = process_memory();
+    row.rss_mb = memory.rss_mb;
+    row.peak_rss_mb = memory.peak_rss_mb;
+    return row;
+}
+
+// ---- output ------------------------------------------------------------------------
+
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+}
+
+std::string csv_number(const std::optional<double>& value, int decimals) {
+    return value ? fmt::format("{:.{}f}", *value, decimals) : std::string();
+}
+
+constexpr const char* kCsvHeader =
+    "file,status,frames_in,frames_out,method,skate_input,skate_before,skate_after,coverage,ms,rss_mb,peak_rss_mb,"
+    "output,error\n";
+
+std::string csv_row(const ClipRow& row, const std::string& method) {
+    return fmt::format("{},{},{},{},{},{},{},{},{},{:.1f},{:.1f},{:.1f},{},{}\n", csv_field(row.file),
+                       row.error.empty() ? "ok" : "error", row.frames_in, row.frames_out, method,
+                       csv_number(row.skate_input, 4), csv_number(row.skate_before, 4), csv_number(row.skate_after, 4),
+                       csv_number(row.coverage, 3), row.ms, row.rss_mb, row.peak_rss_mb, csv_field(row.output),
+                       csv_field(row.error));
+}
+
+void print_row(const ClipRow& row) {
+    if (!row.error.empty()) {
+        std::fprintf(stderr, "%s\n", row.error.c_str());
+        return;
+    }
+    fmt::print("wrote {}: {} frames from {} ({} frames) in {:.0f} ms, RSS {:.1f} MB (peak {:.1f})\n", row.output,
+               row.frames_out, row.file, row.frames_in, row.ms, row.rss_mb, row.peak_rss_mb);
+}
+
+// ---- the batch ---------------------------------------------------------------------
+
+// Runs the clips on `jobs` threads; rows are printed and kept in input order as they finish.
+std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<std::string>& clips,
+                                 const std::vector<std::string>& outputs) {
+    std::vector<std::optional<ClipRow>> rows(clips.size());
+    std::mutex mutex;
+    std::size_t next_to_print = 0;
+    std::atomic<std::size_t> next_to_take{0};
+    const auto work = [&]() {
+        for (std::size_t i = next_to_take++; i < clips.size(); i = next_to_take++) {
+            ClipRow row = process_clip(options, clips[i], outputs[i]);
+            const std::lock_guard<std::mutex> lock(mutex);
+            rows[i] = std::move(row);
+            for (; next_to_print < rows.size() && rows[next_to_print]; ++next_to_print) print_row(*rows[next_to_print]);
+            std::fflush(stdout);
+        }
+    };
+    const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(clips.size(), 1)));
+    if (threads <= 1) {
+        work();
+    } else {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+        for (std::thread& thread : pool) thread.join();
+    }
+    std::vector<ClipRow> out;
+    for (std::optional<ClipRow>& row : rows) out.push_back(std::move(*row));
+    return out;
+}
+
+int run_batch(BatchOptions options) {
+    if (!parse_method(options.method, options.settings.method)) {
+        std::fprintf(stderr, "motex-cli batch: error: expected --method pixel, patch, tile, pca or joint, got '%s'\n",
+                     options.method.c_str());
+        return kExitBadUsage;
+    }
+    const std::vector<std::string> clips = collect_clips(options.inputs);
+    if (clips.empty()) {
+        std::fprintf(stderr, "motex-cli batch: error: expected clips (.bvh, .amc, .gltf, .glb) in the inputs, found none\n");
+        return kExitBadInput;
+    }
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (!fs::is_directory(options.out_dir, ec))
+        return report(make_error(options.out_dir, "expected a folder for the outputs (--out-dir), cannot create it"));
+
+    const std::vector<ClipRow> rows = process_all(options, clips, output_paths(clips, options));
+    std::string csv = kCsvHeader;
+    int failed = 0;
+    double first_rss = 0.0, peak = 0.0;
+    for (const ClipRow& row : rows) {
+        csv += csv_row(row, options.method);
+        failed += row.error.empty() ? 0 : 1;
+        if (first_rss == 0.0) first_rss = row.rss_mb;
+        peak = std::max(peak, row.peak_rss_mb);
+    }
+    fmt::print("batch: {} clip(s), {} ok, {} failed; RSS after the first clip {:.1f} MB, after the last {:.1f} MB, "
+               "peak {:.1f} MB\n",
+               rows.size(), rows.size() - static_cast<std::size_t>(failed), failed, first_rss, rows.back().rss_mb, peak);
+    if (!options.report_csv.empty()) {
+        if (Status saved = write_file_atomic(options.report_csv, csv); !saved) return report(saved.error());
+        fmt::print("wrote {}\n", options.report_csv);
+    }
+    return failed > 0 ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+Command add_batch_command(CLI::App& app) {
+    auto options = std::make_shared<BatchOptions>();
+    BatchOptions& o = *options;
+    CLI::App* command = app.add_subcommand(
+        "batch", "Synthesize from every clip of folders or files, one output per clip; failures are reported and skipped");
+    command->add_option("INPUT", o.inputs, "Clip files and folders (searched recursively for .bvh, .amc, .gltf, .glb)")
+        ->required();
+    command->add_option("--asf", o.asf, "ASF skeleton for .amc files (default: the single .asf beside each)");
+    command->add_option("--fps", o.fps, "Frame rate of .amc files (default 120), or glTF sampling rate (default 30)")
+        ->check(CLI::PositiveNumber);
+    command->add_flag("--keep-rest-frame", o.keep_rest_frame,
+                      "Keep a synthetic rest-pose first frame (cgspeed CMU BVH conversions); left out by default");
+    command->add_option("--method", o.method, "pixel, patch, tile, pca or joint (default patch)");
+    CLI::Option* frames = command->add_option("--frames", o.settings.frames, "Output length in frames (default 1200)")
+                              ->check(CLI::Range(1, kMaxSynthesisFrames));
+    command->add_option("--seconds", o.seconds, "Output length in seconds of each clip's frame rate (instead of --frames)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(frames);
+    command->add_option("--seed", o.settings.seed, "Random seed (default 1)");
+    command->add_flag("--cleanup", o.settings.cleanup, "Lock planted feet with leg IK afterwards");
+    command->add_option("--out-dir", o.out_dir, "Folder for the outputs, OUT/<clip name>.<format> (created)")->required();
+    command->add_option("--format", o.format, "bvh or glb (default bvh)")->check(CLI::IsMember({"bvh", "glb"}));
+    command->add_option("--report-csv", o.report_csv,
+                        "CSV, one line per clip: frames, skate, coverage, ms, VmRSS and peak RSS after it, error");
+    command->add_option("--jobs", o.jobs, "Clips synthesized at once (default 1)")->check(CLI::Range(1, 64));
+    return {command, [options]() { return run_batch(*options); }};
+}
+
+}  // namespace motex::cli

@@ -1,0 +1,139 @@
+#pragma once
+// The pixel method's fast search (core/synth/pixel.h): for every channel x of one output
+// frame, the candidates whose exact distance D_x is within (1 + epsilon) of the best, the
+// same set the brute-force scan of the definition finds, without computing most distances.
+//
+// Per frame, in float, channels summed in order of their total weight (the cascade):
+//   E(k, y) = S(k, y) + A(y) - 2 C(k, y)      the window distance of channel y to candidate k
+//   L_x(k)  = sum over the channels summed so far of w_xy E(k, y)
+// with S the inputs' Gaussian-weighted window sums of squares (precomputed), A the output
+// window's and C the cross term (n shifted column sums), the partial sums one matrix product
+// per stage. Every term is >= 0, so L_x(k) only grows towards D_x(k): after the first stage an
+// exact upper bound of each channel's best (the exact distance at its most promising
+// candidates) rules out, at each stage, the candidate rows no channel can still pick, and the
+// later stages run on the few rows left (on a CMU walk 1 in 100 after 64% of the channels).
+// Float error is bounded (|fast - exact| <= margin per channel); the candidates the bound
+// cannot place are rescored with the definition's double sums, so the picks are exact.
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/synth/candidates.h"
+
+namespace motex::pixel_detail {
+
+// Channel y's Gaussian-weighted distance between the output window before frame t and the
+// input window before stacked row `row`: the definition's double sum, one code for the
+// reference and the fast path so both see the same doubles.
+inline double channel_window_distance(const Eigen::MatrixXd& zout, int t, const Eigen::MatrixXd& z, int row, int y,
+                                      const Eigen::VectorXd& g) {
+    double sum = 0.0;
+    for (int i = 1; i <= static_cast<int>(g.size()); ++i) {
+        const double d = zout(t - i, y) - z(row - i, y);
+        sum += g[i - 1] * (d * d);
+    }
+    return sum;
+}
+
+// A channel's neighbours: (y, w_xy > 0), y increasing.
+using NeighbourList = std::vector<std::pair<int, double>>;
+
+struct SearchSetup {
+    const StackedInputs* inputs = nullptr;
+    const Candidates* candidates = nullptr;
+    const std::vector<NeighbourList>* neighbours = nullptr;  // per column
+    Eigen::VectorXd lag_weights;                             // g_1..g_n
+    double epsilon = 0.1;
+    int threads = 1;  // 0: the hardware's
+};
+
+struct SearchStats {
+    long long samples = 0;     // channel choices made
+    long long undecided = 0;   // of them, those the float bound could not settle alone
+    long long rescored = 0;    // exact distances computed for the choices
+    long long rows_kept = 0;   // candidate rows that reached the last stage, summed over frames
+    long long rows_total = 0;  // candidate rows, summed over frames
+};
+
+class FastPixelSearch {
+public:
+    explicit FastPixelSearch(SearchSetup setup);
+    ~FastPixelSearch();
+    FastPixelSearch(const FastPixelSearch&) = delete;
+    FastPixelSearch& operator=(const FastPixelSearch&) = delete;
+
+    // picks[x] = the candidates k (increasing) not in excluded[x] = [begin, end) with
+    // D_x(k) <= (1 + epsilon) min D_x, the distances taken at output frame t from the rows of
+    // `zout` before t (scaled like the inputs' z). sources[x] is the stacked row column x
+    // copied at t - 1 (-1: none) and runs[x] how many consecutive input frames it has copied
+    // up to there: they only speed the search up. picks[x] is left empty for a channel that
+    // ties_everywhere().
+    void find_picks(const Eigen::MatrixXd& zout, int t, const std::vector<std::pair<int, int>>& excluded,
+                    const std::vector<int>& sources, const std::vector<int>& runs,
+                    std::vector<std::vector<int>>& picks);
+
+    // True for a channel whose neighbours are all constant: every distance is exactly 0, so
+    // every allowed candidate is a pick.
+    bool ties_everywhere(int x) const { return m_target[static_cast<std::size_t>(x)] < 0; }
+
+    const SearchStats& stats() const { return m_stats; }
+
+private:
+    struct Block;
+    struct Part;
+    class Workers;
+
+    void order_channels();
+    void precompute_window_squares();
+    void make_weights();
+    void make_parts();
+    void prepare_frame();
+    void search_part(Part& part);
+    void window_distances(Part& part, int first, int last) const;
+    void accumulate(Part& part, int first, int last, bool first_stage) const;
+    void probe_upper_bounds(const std::vector<int>& sources);
+    void set_prune_bounds(Part& part);
+    void prune(Part& part) const;
+    void local_lists(Part& part) const;
+    void merge(int x, std::vector<int>& picks);
+    double exact_distance(int x, int k);
+    double threshold_of(double best) const { return (1.0 + m_s.epsilon) * best; }
+    // |fast - exact| <= this for channel x this frame (doubled for safety).
+    double margin_of(int x) const { return 2.0 * m_margin(x) + 1e-300; }
+
+    SearchSetup m_s;
+    int m_n = 0, m_columns = 0, m_candidates = 0;
+    std::vector<int> m_varying;                // channels that vary over the inputs, cascade order
+    std::vector<int> m_slot;                   // column -> index in m_varying, or -1
+    std::vector<int> m_target;                 // column -> target index (column of L), or -1
+    std::vector<int> m_target_column;          // target index -> column
+    std::vector<NeighbourList> m_of_varying;   // neighbours without the constant channels
+    std::vector<int> m_stage_end;              // cascade: the channel slots summed by each stage end here
+    bool m_dense = true;
+    Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
+    std::vector<int> m_candidate_of_row;       // stacked row -> candidate, or -1
+    std::vector<int> m_probe;                  // this frame's probed candidates
+    std::vector<double> m_upper;               // per target: an upper bound of the exact best
+    std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1
+    int m_shared_copy_end = -1;                // r when every varying channel's is r, else -1
+    Eigen::MatrixXd m_w_varying;
+    Eigen::MatrixXd m_cache;  // columns x candidates: this frame's exact channel distances
+    Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
+    Eigen::VectorXd m_S_max, m_A, m_margin;
+    double m_error_scale = 0.0;
+    std::vector<std::unique_ptr<Part>> m_parts;
+    std::unique_ptr<Workers> m_workers;  // after the parts: its threads stop first
+
+    // this frame
+    const Eigen::MatrixXd* m_zout = nullptr;
+    const std::vector<std::pair<int, int>>* m_excluded = nullptr;
+    int m_t = 0;
+    std::vector<std::pair<int, float>> m_near;
+    std::vector<double> m_near_exact;
+    SearchStats m_stats;
+};
+
+}  // namespace motex::pixel_detail

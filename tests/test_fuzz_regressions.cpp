@@ -1,0 +1,54 @@
+// Every finding of the fuzz targets (tests/fuzz, scripts/fuzz.sh), replayed: the minimized
+// input is tests/data/fuzz/<target>-<short-name>, and the parser must now give a clear error
+// (a message naming the file and what was expected) where it used to crash, hang or misread.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "app/model/project_file.h"
+#include "core/io/bvh.h"
+#include "core/io/text_scanner.h"
+#include "support.h"
+
+using namespace motex;
+using motex::test::data;
+
+namespace {
+
+std::string fuzz_input(const std::string& name) {
+    const std::string path = data("fuzz/" + name);
+    std::string text;
+    if (Status read = read_text_file(path, text); !read) FAIL(read.error().to_string());
+    return text;
+}
+
+}  // namespace
+
+// nlohmann throws out_of_range (not parse_error) for a number beyond a double; the project
+// parser caught only parse_error, so the app terminated on such a file.
+TEST_CASE("fuzz_project: a number too large for a double is an error, not a crash", "[fuzz][project]") {
+    Result<app::ProjectFile> project = app::parse_project(fuzz_input("project-number-overflow.json"), "p.motex.json");
+    REQUIRE_FALSE(project.ok());
+    CHECK(project.error().file == "p.motex.json");
+    CHECK(project.error().message.find("expected a JSON project file") == 0);
+    CHECK(project.error().message.find("number overflow") != std::string::npos);
+}
+
+// parse_double skipped a leading '+' and let fast_float read the rest, so "+-0" (and "+-1"
+// in a BVH frame) was taken for a number.
+TEST_CASE("fuzz_numbers: a number has one sign at most", "[fuzz][numbers]") {
+    double value = 42.0;
+    CHECK_FALSE(parse_double(fuzz_input("numbers-plus-minus.txt"), value));
+    CHECK_FALSE(parse_double("++1", value));
+    CHECK(value == 42.0);
+    REQUIRE(parse_double("+1.5", value));
+    CHECK(value == 1.5);
+    long long integer = 0;
+    CHECK_FALSE(parse_int("+-7", integer));
+
+    Result<Motion> motion = parse_bvh(fuzz_input("numbers-plus-minus.bvh"), "plus-minus.bvh");
+    REQUIRE_FALSE(motion.ok());
+    CHECK(motion.error().message == "expected a number, found '+-1'");
+    CHECK(motion.error().line == 10);
+    CHECK(motion.error().column == 1);
+}

@@ -43,13 +43,17 @@ StackedInputs stack_inputs(const std::vector<Texture>& inputs) {
 
 Candidates list_candidates(const StackedInputs& stacked, int neighborhood) {
     Candidates c;
+    c.of_row.assign(static_cast<std::size_t>(stacked.row_count()), -1);
     for (std::size_t clip = 0; clip < stacked.clip_offset.size(); ++clip) {
         const int first = stacked.clip_offset[clip];
         const int end = clip + 1 < stacked.clip_offset.size() ? stacked.clip_offset[clip + 1] : stacked.row_count();
         const int frames = end - first;
         if (frames <= neighborhood) continue;
         c.segments.push_back({c.count(), first + neighborhood, frames - neighborhood, static_cast<int>(clip)});
-        for (int f = neighborhood; f < frames; ++f) c.row.push_back(first + f);
+        for (int f = neighborhood; f < frames; ++f) {
+            c.of_row[static_cast<std::size_t>(first + f)] = c.count();
+            c.row.push_back(first + f);
+        }
     }
     return c;
 }

@@ -46,6 +46,7 @@ struct CandidateSegment {
 // The frames a search may copy: every frame with `neighborhood` frames before it in its clip.
 struct Candidates {
     std::vector<int> row;                   // stacked row of candidate k, increasing
+    std::vector<int> of_row;                // stacked row -> its candidate, or -1 (every stacked row)
     std::vector<CandidateSegment> segments;  // one per clip longer than the neighbourhood
     int count() const { return static_cast<int>(row.size()); }
 };

@@ -81,8 +81,6 @@ public:
         m_in = stack_inputs(m_inputs);
         make_weights();
         m_cand = list_candidates(m_in, m_n);
-        m_candidate_of_row.assign(static_cast<std::size_t>(m_in.row_count()), -1);
-        for (int k = 0; k < m_cand.count(); ++k) m_candidate_of_row[static_cast<std::size_t>(m_cand.row[k])] = k;
         m_g = gaussian_lag_weights(m_n);
         m_max_run = run_limit(m_p.max_run, m_inputs.front().fps);
         m_out.values.resize(m_p.frames, m_columns);
@@ -184,7 +182,7 @@ private:
     int continuation_candidate(int x) const {
         const int source = m_source[x];
         if (source < 0 || source + 1 >= m_in.row_count() || m_in.row_clip[source + 1] != m_in.row_clip[source]) return -1;
-        return m_candidate_of_row[static_cast<std::size_t>(source + 1)];
+        return m_cand.of_row[static_cast<std::size_t>(source + 1)];
     }
 
     void take(int x, int k) {
@@ -283,7 +281,6 @@ private:
     Neighbours m_nb;
     MethodOutput m_out;
     std::vector<int> m_source, m_run, m_pending, m_picks;
-    std::vector<int> m_candidate_of_row;  // stacked row -> candidate, or -1
     std::vector<std::pair<int, double>> m_scored;
 
     // fast path

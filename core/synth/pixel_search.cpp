@@ -184,8 +184,6 @@ FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
     m_A.resize(static_cast<Eigen::Index>(m_varying.size()));
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_coef_reversed.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
-    m_candidate_of_row.assign(static_cast<std::size_t>(m_s.inputs->row_count()), -1);
-    for (int k = 0; k < m_candidates; ++k) m_candidate_of_row[static_cast<std::size_t>(m_s.candidates->row[k])] = k;
     m_margin.setZero(m_columns);
 }
 
@@ -433,8 +431,9 @@ void FastPixelSearch::accumulate(Part& part, int first, int last, bool first_sta
 void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
     m_probe.clear();
     const auto add_after_row = [&](int row) {
-        if (row < 0 || row + 1 >= static_cast<int>(m_candidate_of_row.size())) return;
-        const int next = m_candidate_of_row[static_cast<std::size_t>(row + 1)];
+        const std::vector<int>& of_row = m_s.candidates->of_row;
+        if (row < 0 || row + 1 >= static_cast<int>(of_row.size())) return;
+        const int next = of_row[static_cast<std::size_t>(row + 1)];
         if (next >= 0 && m_probe.size() < static_cast<std::size_t>(kMaxProbeRows) &&
             std::find(m_probe.begin(), m_probe.end(), next) == m_probe.end())
             m_probe.push_back(next);

@@ -114,7 +114,6 @@ private:
     std::vector<int> m_stage_end;              // cascade: the channel slots summed by each stage end here
     bool m_dense = true;
     Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
-    std::vector<int> m_candidate_of_row;       // stacked row -> candidate, or -1
     std::vector<int> m_probe;                  // this frame's probed candidates
     std::vector<double> m_upper;               // per target: an upper bound of the exact best
     std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1

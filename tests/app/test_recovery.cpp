@@ -33,17 +33,9 @@ std::string quoted(const std::string& path) { return "\"" + path + "\""; }
 // The app's command line as run_app builds it, for a process we start and kill ourselves:
 // the app itself (not xvfb-run) writes its pid to `pid_file` and becomes the process we kill.
 std::string app_command_line(const std::string& arguments, const std::string& state_home, const std::string& pid_file) {
-    const char* display = std::getenv("DISPLAY");
-    const std::string xvfb =
-        (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " " : "";
-#ifdef MOTEX_SANITIZED
-    const std::string sanitizer = "ASAN_OPTIONS=detect_leaks=0 ";
-#else
-    const std::string sanitizer;
-#endif
     const std::string app = "echo $$ >" + shell_quote(pid_file) + "; exec " + shell_quote(MOTEX_APP_PATH) + " " + arguments;
-    return sanitizer + "XDG_STATE_HOME=" + shell_quote(state_home) + " " + xvfb + "sh -c " + shell_quote(app) +
-           " >/dev/null 2>&1 </dev/null";
+    return app_sanitizer_environment() + "XDG_STATE_HOME=" + shell_quote(state_home) + " " + virtual_display_prefix() +
+           "sh -c " + shell_quote(app) + " >/dev/null 2>&1 </dev/null";
 }
 
 pid_t spawn_shell(const std::string& command_line) {

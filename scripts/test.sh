@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages, the glTF validator), builds motex and runs the whole test suite.
 #   scripts/test.sh             the normal build in build/
-#   scripts/test.sh --sanitize  also the ASan+UBSan build in build-asan/, same tests
+#   scripts/test.sh --sanitize  also the ASan+UBSan (+LeakSanitizer) build in build-asan/, same tests
+#   scripts/test.sh --ci        both, then every fuzz target for 60 s (scripts/fuzz.sh): what CI runs
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc 2>/dev/null || echo 2)"
+mode="${1:-}"
+case "$mode" in ''|--sanitize|--ci) ;; *) echo "test.sh: unknown option '$mode' (--sanitize, --ci)" >&2; exit 2 ;; esac
+
+started=$(date +%s)
+phase() { echo "== $1 ($(( $(date +%s) - started )) s so far) =="; }
 
 build_and_test() {
     local dir="$1"; shift
@@ -14,10 +20,19 @@ build_and_test() {
     (cd "$dir" && ctest --output-on-failure -j "$jobs")
 }
 
+phase "normal build and tests"
 build_and_test "$here/build"
-if [ "${1:-}" = "--sanitize" ]; then
-    echo "== ASan + UBSan build =="
-    # Mesa's llvmpipe keeps a few bytes past exit; the app's own leaks show in core and test runs.
+if [ -n "$mode" ]; then
+    phase "ASan + UBSan + LeakSanitizer build and tests"
+    # One validator for both trees (setup.sh would fetch a second copy from npm).
+    mkdir -p "$here/build-asan"
+    [ -e "$here/build-asan/gltf-validator" ] || ln -s "$here/build/gltf-validator" "$here/build-asan/gltf-validator"
+    # No benchmarks: they time code, and instrumented code times nothing useful.
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        build_and_test "$here/build-asan" -DMOTEX_SANITIZE=ON
+        build_and_test "$here/build-asan" -DMOTEX_SANITIZE=ON -DMOTEX_BUILD_BENCH=OFF
 fi
+if [ "$mode" = "--ci" ]; then
+    phase "fuzzing, 60 s per target"
+    bash "$here/scripts/fuzz.sh" 60
+fi
+phase "done"

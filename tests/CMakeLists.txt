@@ -7,6 +7,9 @@ set(MOTEX_TEST_DEFINITIONS
   MOTEX_BUILD_DIR="${PROJECT_BINARY_DIR}"
   MOTEX_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/gltf-validator"
   MOTEX_CLI_PATH="$<TARGET_FILE:motex-cli>")
+if(MOTEX_SANITIZE)
+  list(APPEND MOTEX_TEST_DEFINITIONS MOTEX_SANITIZED)  # tests whose figures instrumentation changes
+endif()
 
 # One Catch2 main and the shared helpers, compiled once for every test executable.
 add_library(motex_catch_main OBJECT catch_main.cpp support.cpp)
@@ -15,7 +18,7 @@ target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
 
 # Unit tests of the app's editing model (app/model, no window) need motex_app_model, which
 # exists only when the app is built.
-set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files)
+set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files test_viewport_overlays_model)
 
 # tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
 file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -56,9 +59,6 @@ if(MOTEX_BUILD_APP)
     add_executable(${name} ${source} $<TARGET_OBJECTS:motex_catch_main>)
     target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
     target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS} MOTEX_APP_PATH="$<TARGET_FILE:motex>")
-    if(MOTEX_SANITIZE)
-      target_compile_definitions(${name} PRIVATE MOTEX_SANITIZED)
-    endif()
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     add_dependencies(${name} motex)
     add_test(NAME ${name} COMMAND ${name})
@@ -78,6 +78,6 @@ if(TARGET test_atomic_save)
   target_compile_definitions(test_atomic_save PRIVATE MOTEX_SAVE_LOOP_PATH="$<TARGET_FILE:save_loop>")
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(MOTEX_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -8,6 +8,7 @@
 #include "core/fk.h"
 #include "core/io/asf_amc.h"
 #include "core/io/bvh.h"
+#include "core/io/motion_file.h"
 #include "core/io/text_scanner.h"
 #include "support.h"
 
@@ -584,4 +585,26 @@ TEST_CASE("every prefix of an ASF and an AMC is a value or an error, never a cra
     // Only prefixes that end inside the last value of a frame's last line (ltoes) load.
     CHECK(loaded > 3);
     CHECK(loaded < 60);
+}
+
+TEST_CASE("load_motion finds an AMC's skeleton beside it: the only .asf, or its subject's", "[amc][load]") {
+    // mocapPlayer holds the skeletons of subjects 07, 09 and 131 side by side.
+    for (const char* take : {"07_05-walk.amc", "09_06-run.amc", "131_04-dance.amc"}) {
+        INFO(take);
+        const std::string amc = mocap(std::string("cmu-amc/mocapPlayer/") + take);
+        Result<Motion> found = load_motion(amc);
+        REQUIRE_OK(found);
+        const AmcClip& clip = *std::find_if(std::begin(kClips), std::end(kClips), [&](const AmcClip& c) { return mocap(c.amc) == amc; });
+        Result<Motion> named = load_amc(amc, mocap(clip.asf));
+        REQUIRE_OK(named);
+        CHECK(found->frame_count() == clip.frames);
+        CHECK(found->frames == named->frames);
+        CHECK(found->skeleton.joint_count() == named->skeleton.joint_count());
+    }
+    // Subject 02 has no skeleton there: the error names the take's subject and the candidates.
+    Result<Motion> orphan = load_motion(mocap("cmu-amc/mocapPlayer/02_01_walk.amc"));
+    REQUIRE_FALSE(orphan.ok());
+    CHECK_THAT(orphan.error().message, Catch::Contains("subject '02'") && Catch::Contains("07-walk.asf, 09-run.asf, 131-dance.asf"));
+    // The roboschool folder's one .asf (12.asf) serves its 02_01 whatever its name.
+    CHECK(load_motion(mocap("cmu-amc/mocap-roboschool-demo/02_01.amc")).ok());
 }

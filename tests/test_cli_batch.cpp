@@ -3,6 +3,7 @@
 // goes on; memory does not grow from clip to clip.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -123,6 +124,14 @@ TEST_CASE("batch memory is flat: VmRSS after clip 20 is within 20 MB of clip 1",
         link(mocap("cmu-bvh/motion-viewer/07_03.bvh"), dir + "/clips/" + name);
     }
     const std::string csv = dir + "/report.csv";
+#ifdef MOTEX_SANITIZED
+    // AddressSanitizer holds freed memory back (256 MB of quarantine) to catch use after free:
+    // the process would grow by every clip's garbage. Without quarantine its RSS means again
+    // what it means in the normal build.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string options = std::string(asan != nullptr ? asan : "") + ":quarantine_size_mb=0";
+    setenv("ASAN_OPTIONS", options.c_str(), 1);
+#endif
     const CommandResult r = run_cli("batch " + shell_quote(dir + "/clips") + " --method tile --frames 4000 --out-dir " +
                                     shell_quote(dir + "/out") + " --format glb --report-csv " + shell_quote(csv));
     INFO(r.out << r.err);

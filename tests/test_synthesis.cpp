@@ -52,12 +52,6 @@ TEST_CASE("method names round-trip and unknown names are refused") {
 }
 
 TEST_CASE("every method grows a walk from 07_05 and Bandai; cleanup leaves no more skate than the input has") {
-    // Pixel and joint recombine each channel (joint) on its own, and a few frames at their
-    // transitions keep a toe swinging along the ground around the pinned heel: the cleanup
-    // leaves them at most 2% of the frames (measured 0.7-1.6% on 07_05).
-    const auto allowed_after = [](Method m, double input) {
-        return (m == Method::Pixel || m == Method::Joint) ? input + 0.02 : input + 1e-12;
-    };
     for (const char* file : {"cmu-bvh/motion-viewer/07_05.bvh", "bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"}) {
         const Motion input = load_walk(file);
         const double input_skate = skate_ratio(input);
@@ -76,7 +70,7 @@ TEST_CASE("every method grows a walk from 07_05 and Bandai; cleanup leaves no mo
             CHECK(r->output.values.rows() == s.frames);
             REQUIRE(r->cleanup.has_value());
             CHECK(r->cleanup->after.ratio <= r->cleanup->before.ratio);
-            CHECK(r->cleanup->after.ratio <= allowed_after(method, input_skate));
+            CHECK(r->cleanup->after.ratio <= input_skate + 1e-12);
             CHECK(skate_ratio(r->motion) == Approx(r->cleanup->after.ratio).margin(1e-12));
             CHECK(r->timings_ms.count("method_ms") == 1);
             if (method == Method::Pixel || method == Method::Joint)  // not a replay: below one stride

@@ -19,7 +19,15 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-// An .amc names no skeleton; CMU keeps one .asf per subject beside its takes.
+// CMU names a take <subject>_<take>[-what].amc and its skeleton <subject>[-what].asf: the
+// leading part of the name up to the first '_' or '-'.
+std::string subject_of(const std::string& path) {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    return stem.substr(0, stem.find_first_of("_-"));
+}
+
+// An .amc names no skeleton; CMU keeps one .asf per subject beside its takes (several
+// subjects may share a folder: the take's subject then picks its own).
 Result<std::string> skeleton_beside(const std::string& amc_path) {
     namespace fs = std::filesystem;
     const fs::path folder = fs::path(amc_path).has_parent_path() ? fs::path(amc_path).parent_path() : fs::path(".");
@@ -30,9 +38,13 @@ Result<std::string> skeleton_beside(const std::string& amc_path) {
     if (found.size() == 1) return found.front();
     if (found.empty()) return make_error(amc_path, "expected an .asf skeleton beside the .amc file; pass one with --asf");
     std::sort(found.begin(), found.end());
+    const std::string subject = subject_of(amc_path);
+    const auto same_subject = [&](const std::string& asf) { return !subject.empty() && subject_of(asf) == subject; };
+    if (std::count_if(found.begin(), found.end(), same_subject) == 1) return *std::find_if(found.begin(), found.end(), same_subject);
     std::string names;
     for (const std::string& f : found) names += (names.empty() ? "" : ", ") + fs::path(f).filename().string();
-    return make_error(amc_path, "expected one .asf skeleton beside the .amc file, found several (" + names + "); choose with --asf");
+    return make_error(amc_path, "expected one .asf skeleton beside the .amc file, or one named for its subject '" + subject +
+                                    "', found " + names + "; choose with --asf");
 }
 
 bool has_joint_axes(const Skeleton& skeleton) {

@@ -26,6 +26,13 @@ struct FootPlan {
     int contacts = 0;
 };
 
+// Which frames of one foot are planted, and at which steps t -> t+1 the pin holds the joint
+// the skate metric watches rather than the ankle-then-toe of a normal stance.
+struct FootPins {
+    std::vector<bool> planted;
+    std::vector<bool> lowest_pin;
+};
+
 Vec3 up_vector(UpAxis up) { return up == UpAxis::Z ? Vec3(0.0, 0.0, 1.0) : Vec3(0.0, 1.0, 0.0); }
 Vec3 horizontal(const Vec3& v, const Vec3& up) { return v - glm::dot(v, up) * up; }
 
@@ -57,41 +64,62 @@ int blend_frame_count(const CleanupParams& params, double fps) {
     return static_cast<int>(std::clamp(frames, 1.0, 100000.0));
 }
 
-// The ankle is pinned from touchdown until the heel lifts (heel_lift above its lowest point
-// so far); from then on the toe holds where the cleaned toe stood at that frame.
-void plan_contact(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up, double heel_lift,
-                  LockAnchor anchor, FootPlan& plan) {
-    int heel_off = contact.end;
+// Frame of `contact` at which the heel lifts (the ankle heel_lift above its lowest point so
+// far), or its end.
+int heel_off_frame(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up, double heel_lift) {
     double lowest = glm::dot(poses.at(contact.begin, foot.ankle).position, up);
-    for (int t = contact.begin; t < contact.end && foot.toe >= 0; ++t) {
+    for (int t = contact.begin; t < contact.end; ++t) {
         const double h = glm::dot(poses.at(t, foot.ankle).position, up);
         lowest = std::min(lowest, h);
-        if (h - lowest > heel_lift) {
-            heel_off = t;
-            break;
+        if (h - lowest > heel_lift) return t;
+    }
+    return contact.end;
+}
+
+int lower_joint(const PoseTrack& poses, const FootJoints& foot, int t, const Vec3& up) {
+    return glm::dot(poses.at(t, foot.toe).position, up) < glm::dot(poses.at(t, foot.ankle).position, up) ? foot.toe : foot.ankle;
+}
+
+// Which joint holds the pin at each frame of `contact`: the ankle from touchdown until the
+// heel lifts, then the toe. A step t -> t+1 marked in `lowest_pin` holds the joint the skate
+// metric watches there instead (the lower of the two at t+1) at both of its frames.
+std::vector<int> pinned_joints(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up,
+                               double heel_lift, const std::vector<bool>& lowest_pin, bool pin_toes) {
+    const bool toes = pin_toes && foot.toe >= 0;
+    const int heel_off = toes ? heel_off_frame(poses, foot, contact, up, heel_lift) : contact.end;
+    std::vector<int> joints(size_t(contact.end - contact.begin));
+    for (int t = contact.begin; t < contact.end; ++t) joints[size_t(t - contact.begin)] = t < heel_off ? foot.ankle : foot.toe;
+    for (int t = contact.begin; toes && t + 1 < contact.end; ++t)
+        if (lowest_pin[size_t(t)]) joints[size_t(t - contact.begin)] = joints[size_t(t + 1 - contact.begin)] = lower_joint(poses, foot, t + 1, up);
+    return joints;
+}
+
+// Pins one contact: each run of frames on one joint holds it at one place. The first run
+// holds it at its anchor (the mean, or where it landed); a later run where the joint stood
+// with the shift the frame before it carried, so that the foot does not jump.
+void plan_contact(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up, double heel_lift,
+                  const std::vector<bool>& lowest_pin, bool pin_toes, LockAnchor anchor, FootPlan& plan) {
+    const std::vector<int> joints = pinned_joints(poses, foot, contact, up, heel_lift, lowest_pin, pin_toes);
+    for (int begin = contact.begin; begin < contact.end;) {
+        const int joint = joints[size_t(begin - contact.begin)];
+        int end = begin;
+        while (end < contact.end && joints[size_t(end - contact.begin)] == joint) ++end;
+        Vec3 pin = horizontal(poses.at(begin, joint).position, up);
+        if (begin > contact.begin) {
+            pin += plan.shift[size_t(begin - 1)];
+        } else if (anchor == LockAnchor::Mean) {
+            Vec3 sum(0.0);
+            for (int t = begin; t < end; ++t) sum += horizontal(poses.at(t, joint).position, up);
+            pin = sum / double(end - begin);
         }
-    }
-    Vec3 ankle_pin = horizontal(poses.at(contact.begin, foot.ankle).position, up);
-    if (anchor == LockAnchor::Mean) {
-        Vec3 sum(0.0);
-        for (int t = contact.begin; t < heel_off; ++t) sum += horizontal(poses.at(t, foot.ankle).position, up);
-        ankle_pin = sum / double(heel_off - contact.begin);
-    }
-    for (int t = contact.begin; t < heel_off; ++t) {
-        plan.shift[size_t(t)] = ankle_pin - horizontal(poses.at(t, foot.ankle).position, up);
-        plan.pinned_joint[size_t(t)] = foot.ankle;
-        plan.pin[size_t(t)] = ankle_pin;
-    }
-    if (heel_off < contact.end) {
-        const Vec3 carried = plan.shift[size_t(heel_off - 1)];
-        const Vec3 toe_pin = horizontal(poses.at(heel_off, foot.toe).position, up) + carried;
-        for (int t = heel_off; t < contact.end; ++t) {
-            plan.shift[size_t(t)] = toe_pin - horizontal(poses.at(t, foot.toe).position, up);
-            plan.pinned_joint[size_t(t)] = foot.toe;
-            plan.pin[size_t(t)] = toe_pin;
+        for (int t = begin; t < end; ++t) {
+            plan.shift[size_t(t)] = pin - horizontal(poses.at(t, joint).position, up);
+            plan.pinned_joint[size_t(t)] = joint;
+            plan.pin[size_t(t)] = pin;
+            plan.active[size_t(t)] = 1;
         }
+        begin = end;
     }
-    for (int t = contact.begin; t < contact.end; ++t) plan.active[size_t(t)] = 1;
 }
 
 // Fades the shifts at the ends of the contacts around `gap` into it: a short gap is crossed
@@ -115,7 +143,7 @@ void plan_gap(const Interval& gap, int frames, int blend, FootPlan& plan) {
     }
 }
 
-FootPlan plan_foot(const Motion& motion, const PoseTrack& poses, const FootJoints& foot, const std::vector<bool>& contact,
+FootPlan plan_foot(const Motion& motion, const PoseTrack& poses, const FootJoints& foot, const FootPins& pins,
                    const CleanupParams& params) {
     const int frames = motion.frame_count();
     FootPlan plan;
@@ -123,13 +151,14 @@ FootPlan plan_foot(const Motion& motion, const PoseTrack& poses, const FootJoint
     plan.active.assign(size_t(frames), 0);
     plan.pinned_joint.assign(size_t(frames), -1);
     plan.pin.assign(size_t(frames), Vec3(0.0));
-    std::vector<bool> in_contact(size_t(frames), false);
-    for (int t = 0; t < frames && t < int(contact.size()); ++t) in_contact[size_t(t)] = contact[size_t(t)];
+    std::vector<bool> in_contact(size_t(frames), false), lowest_pin(size_t(frames), false);
+    for (int t = 0; t < frames && t < int(pins.planted.size()); ++t) in_contact[size_t(t)] = pins.planted[size_t(t)];
+    for (int t = 0; t < frames && t < int(pins.lowest_pin.size()); ++t) lowest_pin[size_t(t)] = pins.lowest_pin[size_t(t)];
     const std::vector<Interval> contacts = runs_of(in_contact, true);
     if (contacts.empty()) return plan;
     const Vec3 up = up_vector(motion.up_axis);
     const double heel_lift = params.heel_lift_m / motion.unit.metres_per_unit;
-    for (const Interval& c : contacts) plan_contact(poses, foot, c, up, heel_lift, params.anchor, plan);
+    for (const Interval& c : contacts) plan_contact(poses, foot, c, up, heel_lift, lowest_pin, params.pin_toes, params.anchor, plan);
     plan.contacts = static_cast<int>(contacts.size());
     const int blend = blend_frame_count(params, motion.fps);
     for (const Interval& gap : runs_of(in_contact, false)) plan_gap(gap, frames, blend, plan);
@@ -274,24 +303,47 @@ void restore_leg(const Motion& original, const FootJoints& foot, Motion& motion)
     }
 }
 
-bool worse(double after, double before) { return after > before + 1e-9; }
+// The skate ratio decides (it counts what a viewer sees slide); sliding, the creep below the
+// skate speed, decides only between equal ratios: pinning a foot can add a few millimetres
+// of creep in the blends while it removes every skating frame.
+bool worse(double ratio_after, double ratio_before, double sliding_after, double sliding_before) {
+    constexpr double kTie = 1e-9;
+    if (ratio_after > ratio_before + kTie) return true;
+    return ratio_after >= ratio_before - kTie && sliding_after > sliding_before + kTie;
+}
 
 }  // namespace
 
 namespace {
 
-// The metric's skating steps are planted frames too: a foot that slides fast enough to count
-// as skating is exactly what the detector's speed threshold leaves out. Step t-1 -> t pins
-// both of its frames.
-FootContacts with_skating_steps(FootContacts contacts, const SkatingSteps& skating) {
-    const auto merge = [](std::vector<bool>& contact, const std::vector<bool>& steps) {
-        for (std::size_t t = 0; t < steps.size() && t + 1 < contact.size(); ++t)
-            if (steps[t]) contact[t] = contact[t + 1] = true;
+// Pins each step t -> t+1 of `skating` and the `reach` steps either side of it, which the
+// metric's box filter counts with it. Outside a contact a step becomes planted; a step that
+// skates although planted (a toe swinging along the floor round the pinned ankle) holds its
+// lower joint, once `escalate`. Returns whether anything changed.
+bool pin_skating_steps(FootPins& pins, const std::vector<bool>& skating, int reach, bool escalate) {
+    bool changed = false;
+    const int steps = static_cast<int>(std::min(skating.size(), pins.planted.size() - 1));
+    const auto pin_step = [&](int t) {
+        if (!pins.planted[size_t(t)] || !pins.planted[size_t(t + 1)]) {
+            pins.planted[size_t(t)] = pins.planted[size_t(t + 1)] = true;
+            changed = true;
+        } else if (escalate && !pins.lowest_pin[size_t(t)]) {
+            pins.lowest_pin[size_t(t)] = true;
+            changed = true;
+        }
     };
-    merge(contacts.left, skating.left);
-    merge(contacts.right, skating.right);
-    return contacts;
+    for (int flagged = 0; flagged < steps; ++flagged)
+        if (skating[size_t(flagged)])
+            for (int t = std::max(0, flagged - reach); t <= std::min(steps - 1, flagged + reach); ++t) pin_step(t);
+    return changed;
 }
+
+// The metric's skating steps are planted frames too: a foot that slides fast enough to count
+// as skating is exactly what the detector's speed threshold leaves out. A synthesized seam
+// can also pop a foot along the floor in a frame the detector left to the swing, or swing a
+// toe round the pinned heel; once the pins around it are in, the result's own skating shows
+// where. Each round pins those steps too and plans again from the input, until none is new.
+constexpr int kCleanupRounds = 4;
 
 }  // namespace
 
@@ -308,30 +360,44 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
 
     const Motion original = motion;
     const PoseTrack poses = forward_kinematics(original);
-    const FootContacts contacts = with_skating_steps(detect_contacts(original, poses, *feet, params.contacts),
-                                                     skating_steps(original, poses, *feet, params.skate));
+    const FootContacts contacts = detect_contacts(original, poses, *feet, params.contacts);
+    const SkatingSteps input_skating = skating_steps(original, poses, *feet, params.skate);
+    FootPins left_pins{contacts.left, std::vector<bool>(contacts.left.size(), false)};
+    FootPins right_pins{contacts.right, std::vector<bool>(contacts.right.size(), false)};
+    pin_skating_steps(left_pins, input_skating.left, 0, false);
+    pin_skating_steps(right_pins, input_skating.right, 0, false);
     CleanupReport report;
     report.before = measure_foot_skate(original, poses, *feet, params.skate);
 
-    const FootPlan left = plan_foot(original, poses, feet->left, contacts.left, params);
-    const FootPlan right = plan_foot(original, poses, feet->right, contacts.right, params);
-    apply_plan(poses, feet->left, left, params.keep_foot_orientation, motion, report.left);
-    apply_plan(poses, feet->right, right, params.keep_foot_orientation, motion, report.right);
-
-    PoseTrack cleaned = forward_kinematics(motion);
+    FootPlan left, right;
+    PoseTrack cleaned;
+    for (int round = 0; round < kCleanupRounds; ++round) {
+        motion.frames = original.frames;
+        report.left = report.right = FootCleanup{};
+        left = plan_foot(original, poses, feet->left, left_pins, params);
+        right = plan_foot(original, poses, feet->right, right_pins, params);
+        apply_plan(poses, feet->left, left, params.keep_foot_orientation, motion, report.left);
+        apply_plan(poses, feet->right, right, params.keep_foot_orientation, motion, report.right);
+        cleaned = forward_kinematics(motion);
+        const SkatingSteps left_over = skating_steps(motion, cleaned, *feet, params.skate);
+        const int reach = params.skate.box_filter_frames / 2;
+        const bool changed_left = pin_skating_steps(left_pins, left_over.left, reach, params.pin_toes);
+        const bool changed_right = pin_skating_steps(right_pins, left_over.right, reach, params.pin_toes);
+        if (!changed_left && !changed_right) break;
+    }
     report.after = measure_foot_skate(motion, cleaned, *feet, params.skate);
     if (params.never_worse) {
-        report.left.reverted = worse(report.after.left_ratio, report.before.left_ratio) ||
-                               worse(report.after.left_sliding_mm, report.before.left_sliding_mm);
-        report.right.reverted = worse(report.after.right_ratio, report.before.right_ratio) ||
-                                worse(report.after.right_sliding_mm, report.before.right_sliding_mm);
+        report.left.reverted = worse(report.after.left_ratio, report.before.left_ratio, report.after.left_sliding_mm,
+                                     report.before.left_sliding_mm);
+        report.right.reverted = worse(report.after.right_ratio, report.before.right_ratio, report.after.right_sliding_mm,
+                                      report.before.right_sliding_mm);
         if (report.left.reverted) restore_leg(original, feet->left, motion);
         if (report.right.reverted) restore_leg(original, feet->right, motion);
         if (report.left.reverted || report.right.reverted) {
             cleaned = forward_kinematics(motion);
             report.after = measure_foot_skate(motion, cleaned, *feet, params.skate);
         }
-        if (worse(report.after.ratio, report.before.ratio) || worse(report.after.sliding_mm, report.before.sliding_mm)) {
+        if (worse(report.after.ratio, report.before.ratio, report.after.sliding_mm, report.before.sliding_mm)) {
             restore_leg(original, feet->left, motion);
             restore_leg(original, feet->right, motion);
             report.left.reverted = report.right.reverted = true;

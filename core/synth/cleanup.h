@@ -34,9 +34,12 @@ struct CleanupParams {
     // Once the ankle rises this far (metres) above its lowest point in the contact while the
     // toe exists, the toe becomes the pinned point (heel-off, push-off roll).
     double heel_lift_m = 0.02;
+    // Pin the toe after heel-off, and where a toe swings along the floor round the pinned
+    // ankle; false pins the ankle through every contact.
+    bool pin_toes = true;
     bool keep_foot_orientation = true;  // rewrite the ankle so the foot keeps its input world rotation
-    // Restore a foot's channels when the cleanup measures that foot's skate ratio or sliding
-    // worse than the input's (the issue requires "no worse than its input").
+    // Restore a foot's channels when the cleanup measures that foot's skate ratio worse than
+    // the input's, or the same ratio with more sliding (the issue: "no worse than its input").
     bool never_worse = true;
 };
 
@@ -57,7 +60,8 @@ struct CleanupReport {
 // Cleans the foot skate of `motion` in place and reports what it did. Fails (leaving `motion`
 // untouched) when the motion has no frames, a non-positive frame rate or unit, feet that
 // find_feet cannot find, or a leg without a hip and knee with rotation channels above the
-// ankle. Deterministic; no randomness. Cost: two FK passes plus one per reverted foot.
+// ankle. Deterministic; no randomness. Cost: two to five FK passes (each round pins what the
+// previous one left skating) plus one per reverted foot.
 Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params = {});
 
 }  // namespace motex

@@ -48,6 +48,7 @@ void App::sync_document(bool play) {
     if (!wanted.motion) {
         m_document.reset();
         m_plots.set_document(nullptr);
+        m_viewport.set_documents(nullptr, preview());
         m_playback.reset(0, 30.0, false);
         return;
     }
@@ -62,6 +63,7 @@ void App::sync_document(bool play) {
     const bool playing = m_playback.playing();
     m_document = std::make_unique<Document>(std::move(*doc));
     m_plots.set_document(m_document.get());
+    m_viewport.set_documents(document(), preview());
     m_playback.reset(m_document->frame_count(), m_document->motion.fps, same_clip ? playing : play);
     if (same_clip) {
         m_playback.seek(frame);
@@ -116,6 +118,7 @@ void App::adopt_synthesis(SynthesisOutcome outcome) {
         return;
     }
     m_preview = std::make_unique<Document>(std::move(*doc));
+    m_viewport.set_documents(document(), preview());
     const ClipState* clip = m_editor.state().current_clip();
     const int input_frames = clip ? clip->trim_end(m_editor.current_frame_count()) - clip->trim_first + 1 : 0;
     m_plots.set_preview(m_preview.get(), std::make_shared<const MethodOutput>(std::move(result.output)), input_frames,
@@ -157,7 +160,20 @@ Layout App::view_layout(const Layout& layout) const {
 
 void App::display(const Layout& layout) {
     if (m_solo && *m_solo != PanelId::Viewport) return;
-    m_viewport.display(m_renderer, view_layout(layout), document(), preview(), m_playback.frame());
+    const ClipState* clip = m_editor.state().current_clip();
+    m_viewport.display(m_renderer, view_layout(layout), document(), preview(), m_playback.frame(),
+                       clip != nullptr ? std::span<const int>(clip->marks) : std::span<const int>());
+}
+
+Status App::set_view(const std::string& name, bool shown) {
+    OverlayOptions& options = m_viewport.overlay_options();
+    bool* toggle = name == "trails" ? &options.trails
+                   : name == "contacts" ? &options.contacts
+                   : name == "stride-marks" ? &options.stride_marks
+                                            : nullptr;
+    if (toggle == nullptr) return make_error("", "expected trails, contacts or stride-marks, got \"" + name + "\"");
+    *toggle = shown;
+    return Ok{};
 }
 
 void App::gui(const Layout& layout) {

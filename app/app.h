@@ -71,6 +71,12 @@ public:
     // The last synthesized walk, shown beside the clip (null before the first).
     const Document* preview() const { return m_preview ? m_preview.get() : nullptr; }
 
+    // Viewport overlays (View menu): "trails", "contacts" or "stride-marks" on or off. Fails
+    // for another name. A view setting: no undo.
+    Status set_view(const std::string& name, bool shown);
+    // Draws the clip `copies` times in the 3D view (frame-time measurements, --skeletons).
+    void set_skeleton_copies(int copies) { m_viewport.set_copies(copies); }
+
     // Draws only `panel` over the whole window (`motex --panel NAME`); nullopt: the whole UI.
     void show_only(std::optional<PanelId> panel) { m_solo = panel; }
     // Shows or hides the docked plots window (View > Plots; shown by default).

@@ -34,12 +34,13 @@ Error flag_error(const std::string& message) { return make_error("motex", messag
 std::string usage_text() {
     return "usage: motex [FILE]\n"
            "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
-           "       motex --benchmark N [--size WxH] [--msaa N] [FILE]\n"
+           "       motex --benchmark N [--size WxH] [--msaa N] [--skeletons K] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
            "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
            "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
            "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
-           "--plots (headless modes) also draws the docked plots window.\n";
+           "--plots (headless modes) also draws the docked plots window.\n"
+           "--skeletons K (headless modes) draws the clip K times side by side (1 to 64), to time frames.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
@@ -78,6 +79,10 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             if (!has_value || !(options.panel = parse_panel_name(arguments[i + 1])))
                 return flag_error("expected a panel name (" + panel_names_text() + ") after --panel");
             ++i;
+        } else if (arg == "--skeletons") {
+            if (!has_value || !parse_int(arguments[i + 1], options.skeletons) || options.skeletons < 1 || options.skeletons > 64)
+                return flag_error("expected a skeleton count (1 to 64) after --skeletons");
+            ++i;
         } else if (arg == "--plots") {
             options.plots = true;
         } else if (arg == "--export-plot") {
@@ -91,7 +96,7 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             ++i;
         } else if (arg.size() > 1 && arg[0] == '-') {
             return flag_error(
-                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --script, --panel, --plots, --export-plot, "
+                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --skeletons, --script, --panel, --plots, --export-plot, "
                 "--recover, "
                 "--autosave-interval, --help; got " +
                 arg);

@@ -5,7 +5,8 @@
 //                                                       one frame to a PNG, then exit; --panel draws
 //                                                       one panel alone (app/panel_id.h), --export-plot
 //                                                       also writes that panel's plot as Export PNG does
-//   motex --benchmark N [--size WxH] [FILE]              N frames offscreen, prints ms per frame
+//   motex --benchmark N [--size WxH] [--skeletons K] [FILE]  N frames offscreen, prints ms per frame;
+//                                                       --skeletons draws the clip K times (a load)
 //   motex --script FILE.txt [--recover] [--size WxH] [FILE]  runs UI commands (app/model/script.h), headless
 // FILE is a motion or a project (.json). --recover takes over the autosave of a session that
 // did not exit cleanly; --autosave-interval S sets how often edits are autosaved (seconds).
@@ -35,6 +36,7 @@ struct AppOptions {
     std::optional<PanelId> panel;           // --panel: headless modes draw only this panel
     std::optional<std::string> export_plot; // --export-plot: the panel's plot to a PNG (with --screenshot)
     bool plots = false;                     // --plots: headless modes also draw the docked plots window
+    int skeletons = 1;                      // --skeletons K: headless modes draw the clip K times (1 to 64)
     double autosave_interval = 3.0;         // seconds between autosaves while editing
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }

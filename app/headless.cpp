@@ -26,7 +26,7 @@ int fail(const Error& error) {
 }
 
 // Steps one frame per render (not wall time) so every run draws the same poses.
-int run_benchmark(HeadlessStage& stage, int frames, int samples) {
+int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) {
     App& app = *stage.app;
     for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     render::wait_for_gpu();
@@ -42,8 +42,10 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples) {
     // does not inflate the way wall time is.
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
-    std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui) on %s: %.2f ms per frame (%.1f fps), %.2f ms CPU per frame\n",
-                frames, stage.target->width(), stage.target->height(), samples, render::gl_context_summary().c_str(),
+    std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui, %d skeleton%s) on %s: %.2f ms per frame (%.1f fps), "
+                "%.2f ms CPU per frame\n",
+                frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
+                render::gl_context_summary().c_str(),
                 1000.0 * seconds / frames, frames / seconds, 1000.0 * cpu_seconds / frames);
     return 0;
 }
@@ -110,6 +112,7 @@ int run_headless(const AppOptions& options) {
     stage->app->playback().seek(options.frame);
     stage->app->show_only(options.panel);
     stage->app->show_plots(options.plots);
+    stage->app->set_skeleton_copies(options.skeletons);
     if (options.screenshot) {
         if (Status written = write_screenshot(*stage, *options.screenshot); !written) return fail(written.error());
         std::printf("wrote %s (%dx%d, frame %d)\n", options.screenshot->c_str(), stage->target->width(),
@@ -117,7 +120,7 @@ int run_headless(const AppOptions& options) {
         if (options.panel) report_panel(*stage->app, *options.panel);
         return options.export_plot ? export_plot(*stage->app, *options.panel, *options.export_plot) : 0;
     }
-    return run_benchmark(*stage, options.benchmark_frames, options.msaa_samples);
+    return run_benchmark(*stage, options.benchmark_frames, options.msaa_samples, options.skeletons);
 }
 
 }  // namespace motex::app

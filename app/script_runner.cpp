@@ -64,6 +64,7 @@ public:
         return describe_drop(m_stage.app->open_dropped(paths));
     }
     Result<std::string> export_as(const ExportRequest& request) override { return m_stage.app->export_motion(request); }
+    Status set_view(const std::string& name, bool shown) override { return m_stage.app->set_view(name, shown); }
     std::string error_shown() const override { return m_stage.app->error_message(); }
     void dismiss_error() override { m_stage.app->dismiss_error(); }
     void crash() override {
@@ -123,6 +124,7 @@ int run_script_mode(const AppOptions& options) {
     if (stage) {
         stage->app->show_only(options.panel);  // --panel: the script's screenshots show that panel
         stage->app->show_plots(options.plots);
+        stage->app->set_skeleton_copies(options.skeletons);
     }
     if (!stage) return fail(stage.error());
     // The recent files and last folder are the user's, as in the window: a script that opens

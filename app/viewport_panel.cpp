@@ -3,8 +3,38 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
 
 namespace motex::app {
+
+namespace {
+
+// The copies of --skeletons K stand in rows of this many across the walk, this far apart.
+constexpr int kCopiesPerRow = 4;
+constexpr float kCopySpacing = 0.9f;  // metres across the walk
+constexpr float kRowSpacing = 1.2f;   // metres along it
+// Each copy is this many frames ahead of the previous one, so they do not move in lockstep.
+constexpr int kCopyFrameStep = 13;
+
+void pose_at(const Document& doc, int frame, render::SkeletonPose& out) {
+    const int t = std::clamp(frame, 0, doc.frame_count() - 1);
+    render::pose_from_transforms(doc.motion.skeleton, doc.poses.frame(t), doc.frame, out);
+}
+
+glm::vec3 travel_direction(const Document& doc) {
+    const glm::vec3 travel(doc.travel.x, 0.0f, doc.travel.z);
+    const float length = glm::length(travel);
+    return length < 1e-3f ? glm::vec3(0.0f, 0.0f, 1.0f) : travel / length;
+}
+
+// A metre to the walker's left of the clip's direction of travel (x when it stands still).
+glm::vec3 side_offset(const Document& doc) {
+    const glm::vec3 travel(doc.travel.x, 0.0f, doc.travel.z);
+    if (glm::length(travel) < 1e-3f) return {1.0f, 0.0f, 0.0f};
+    return glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), travel_direction(doc));
+}
+
+}  // namespace
 
 void ViewportPanel::reset_camera(const Document& doc) {
     const glm::vec3 root = doc.root_position(0);
@@ -29,39 +59,48 @@ void ViewportPanel::follow(const Document& doc, int frame) {
     m_camera.target = glm::vec3(root.x, doc.figure_height * 0.5f, root.z);
 }
 
-namespace {
-
-void pose_at(const Document& doc, int frame, render::SkeletonPose& out) {
-    const int t = std::clamp(frame, 0, doc.frame_count() - 1);
-    render::pose_from_transforms(doc.motion.skeleton, doc.poses.frame(t), doc.frame, out);
+void ViewportPanel::set_documents(const Document* doc, const Document* preview) {
+    // A new preview alone (every live-preview run) leaves the clip's overlays as they are. A
+    // rebuilt document is allocated before the old one is freed, so it never has the old address.
+    if (doc != m_overlays.clip()) m_overlays.set_clip(doc);
+    const bool has_preview = doc != nullptr && preview != nullptr && preview->frame_count() > 0;
+    m_overlays.set_preview(has_preview ? preview : nullptr, has_preview ? side_offset(*doc) : glm::vec3(0.0f));
 }
 
-// A metre to the walker's left of the clip's direction of travel (x when it stands still).
-glm::vec3 side_offset(const Document& doc) {
-    const glm::vec3 travel(doc.travel.x, 0.0f, doc.travel.z);
-    const float length = glm::length(travel);
-    if (length < 1e-3f) return {1.0f, 0.0f, 0.0f};
-    return glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), travel / length);
-}
+void ViewportPanel::set_copies(int copies) { m_copies = std::clamp(copies, 1, kMaxCopies); }
 
-}  // namespace
+void ViewportPanel::add_copies(const Document& doc, int frame) {
+    m_copy_poses.resize(size_t(m_copies - 1));
+    const glm::vec3 across = -side_offset(doc), along = travel_direction(doc);  // away from the preview
+    for (int i = 1; i < m_copies; ++i) {
+        render::SkeletonPose& pose = m_copy_poses[size_t(i - 1)];
+        pose_at(doc, (frame + i * kCopyFrameStep) % doc.frame_count(), pose);
+        const int column = i % kCopiesPerRow, row = i / kCopiesPerRow;
+        const glm::vec3 offset = across * (kCopySpacing * float(column)) + along * (kRowSpacing * float(row));
+        for (glm::vec3& joint : pose.joints) joint += offset;
+        m_characters.push_back({&pose, m_style});
+    }
+}
 
 void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc,
-                            const Document* preview, int frame) {
+                            const Document* preview, int frame, std::span<const int> marks) {
     if (doc == nullptr) {
         renderer.draw(layout.viewport, m_camera, {});
         return;
     }
+    m_characters.clear();
     pose_at(*doc, frame, m_pose);
-    render::SceneCharacter characters[2] = {{&m_pose, m_style}, {&m_preview_pose, m_preview_style}};
-    int count = 1;
+    m_characters.push_back({&m_pose, m_style});
     if (preview != nullptr && preview->frame_count() > 0) {
         pose_at(*preview, frame, m_preview_pose);
         const glm::vec3 offset = side_offset(*doc);
         for (glm::vec3& joint : m_preview_pose.joints) joint += offset;
-        count = 2;
+        m_characters.push_back({&m_preview_pose, m_preview_style});
     }
-    renderer.draw(layout.viewport, m_camera, {characters, static_cast<size_t>(count)});
+    if (m_copies > 1) add_copies(*doc, frame);
+    m_overlays.set_marks(marks);
+    m_overlays.build_frame(frame, m_options, m_scene);
+    renderer.draw(layout.viewport, m_camera, m_characters, &m_scene);
 }
 
 void ViewportPanel::gui(const Layout& layout) {
@@ -75,6 +114,40 @@ void ViewportPanel::gui(const Layout& layout) {
     if (ImGui::Begin("##viewport-help", nullptr, flags)) {
         ImGui::TextDisabled("drag: orbit   wheel: zoom   F: frame");
         ImGui::TextDisabled("space: play/pause   arrows: step");
+    }
+    ImGui::End();
+    options_gui(layout);
+}
+
+void ViewportPanel::options_gui(const Layout& layout) {
+    const float margin = ImGui::GetFontSize() * 0.7f;
+    // Bottom right of the 3D view, just above the timeline; collapsed until asked for.
+    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, layout.height - layout.timeline_height - margin), ImGuiCond_Always,
+                            ImVec2(1.0f, 1.0f));
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.8f);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing;
+    if (ImGui::Begin("Overlays", nullptr, flags)) {
+        ImGui::Checkbox("Bone trails", &m_options.trails);
+        ImGui::Checkbox("Foot contacts", &m_options.contacts);
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(overlay_colors::kLeftFoot.r, overlay_colors::kLeftFoot.g, overlay_colors::kLeftFoot.b, 1.0f), "left");
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(overlay_colors::kRightFoot.r, overlay_colors::kRightFoot.g, overlay_colors::kRightFoot.b, 1.0f),
+                           "right");
+        ImGui::Checkbox("Stride marks", &m_options.stride_marks);
+        const std::vector<std::string>& names = m_overlays.joint_names();
+        if (!names.empty() && ImGui::TreeNode("Trail joints")) {
+            const float rows = std::min(float(names.size()), 10.0f);
+            if (ImGui::BeginChild("##trail-joints", ImVec2(ImGui::GetFontSize() * 14.0f, rows * ImGui::GetFrameHeightWithSpacing()))) {
+                for (size_t j = 0; j < names.size(); ++j) {
+                    bool on = m_overlays.has_trail(int(j));
+                    if (ImGui::Checkbox((names[j] + "##trail" + std::to_string(j)).c_str(), &on)) m_overlays.set_trail(int(j), on);
+                }
+            }
+            ImGui::EndChild();
+            ImGui::TreePop();
+        }
     }
     ImGui::End();
 }

@@ -15,7 +15,9 @@ Result<SceneRenderer> SceneRenderer::create() {
     if (!ground) return ground.error();
     Result<SkeletonRenderer> skeleton = SkeletonRenderer::create();
     if (!skeleton) return skeleton.error();
-    SceneRenderer renderer(std::move(*ground), std::move(*skeleton));
+    Result<OverlayRenderer> overlay = OverlayRenderer::create();
+    if (!overlay) return overlay.error();
+    SceneRenderer renderer(std::move(*ground), std::move(*skeleton), std::move(*overlay));
     renderer.m_gl_errors = take_gl_errors("creating the scene renderer");
     return renderer;
 }
@@ -42,7 +44,8 @@ Lighting camera_lighting(const CameraMatrices& camera) {
     return lighting;
 }
 
-void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters) {
+void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters,
+                         const OverlayScene* overlays) {
     if (rect.width <= 0 || rect.height <= 0) return;
     glViewport(rect.x, rect.y, rect.width, rect.height);
     glEnable(GL_SCISSOR_TEST);
@@ -56,10 +59,12 @@ void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::s
         if (c.pose != nullptr) add_shadow_blobs(*c.pose, m_blobs);
     m_ground.draw_ground(matrices, camera.target, m_stage);
     m_ground.draw_shadows(matrices, m_blobs, m_stage);
+    if (overlays != nullptr) m_overlay.draw_ground_marks(matrices, *overlays);
 
     const Lighting lighting = camera_lighting(matrices);
     for (const SceneCharacter& c : characters)
         if (c.pose != nullptr) m_skeleton.draw(matrices, lighting, *c.pose, c.style);
+    if (overlays != nullptr) m_overlay.draw_ribbons(matrices, *overlays);
 
     glDisable(GL_SCISSOR_TEST);
     glUseProgram(0);

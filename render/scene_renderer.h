@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "render/ground_renderer.h"
 #include "render/orbit_camera.h"
+#include "render/overlay_renderer.h"
 #include "render/skeleton_renderer.h"
 #include "render/world_frame.h"
 
@@ -31,19 +32,23 @@ public:
     // Needs a current GL context; fails with the shader log.
     static Result<SceneRenderer> create();
 
-    // Draws the scene into `rect`, leaving the viewport set to it. Checks GL errors after
-    // drawing; gl_errors() returns the latest report (empty when clean).
-    void draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters);
+    // Draws the scene into `rect`, leaving the viewport set to it: the stage, the ground marks
+    // of `overlays` (may be null), the characters, then the overlays' ribbons. Checks GL errors
+    // after drawing; gl_errors() returns the latest report (empty when clean). The characters'
+    // bones and joints take two instanced draw calls per character.
+    void draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters,
+              const OverlayScene* overlays = nullptr);
 
     const std::string& gl_errors() const { return m_gl_errors; }
     StageStyle& stage_style() { return m_stage; }
 
 private:
-    SceneRenderer(GroundRenderer ground, SkeletonRenderer skeleton)
-        : m_ground(std::move(ground)), m_skeleton(std::move(skeleton)) {}
+    SceneRenderer(GroundRenderer ground, SkeletonRenderer skeleton, OverlayRenderer overlay)
+        : m_ground(std::move(ground)), m_skeleton(std::move(skeleton)), m_overlay(std::move(overlay)) {}
 
     GroundRenderer m_ground;
     SkeletonRenderer m_skeleton;
+    OverlayRenderer m_overlay;
     StageStyle m_stage;
     std::vector<ShadowBlob> m_blobs;  // reused every frame
     std::string m_gl_errors;

@@ -94,6 +94,11 @@ Status run_in_place(const Context& c) {
     return c.wrap(c.editor.set_in_place(c.arg(0) == "on"));
 }
 
+Status run_set_view(const Context& c) {
+    if (c.arg(1) != "on" && c.arg(1) != "off") return c.fail("expected on or off, got " + quote_token(c.arg(1)));
+    return c.wrap(c.host.set_view(c.arg(0), c.arg(1) == "on"));
+}
+
 Status run_export(const Context& c) {
     Result<Motion> motion = c.editor.edited_motion();
     if (!motion) return c.fail(describe(motion.error()));
@@ -256,6 +261,7 @@ const std::map<std::string, CommandSpec>& command_table() {
         {"detect-marks", {0, 0, "detect-marks", [](const Context& c) { return c.wrap(c.editor.detect_marks()); }}},
         {"trim", {2, 2, "trim FIRST LAST", run_trim}},
         {"in-place", {1, 1, "in-place on|off", run_in_place}},
+        {"set-view", {2, 2, "set-view trails|contacts|stride-marks on|off", run_set_view}},
         {"set", {2, 2, "set PARAM VALUE", [](const Context& c) { return c.wrap(c.editor.set_parameter(c.arg(0), c.arg(1))); }}},
         {"undo",
          {0, 0, "undo", [](const Context& c) { return c.editor.undo() ? Status(Ok{}) : Status(c.fail("expected something to undo")); }}},

@@ -4,6 +4,7 @@
 //   add-mark F | remove-mark F | move-mark FROM TO | detect-marks | trim FIRST LAST
 //   in-place on|off | set PARAM VALUE | undo | redo
 //   frame N | screenshot PATH [--frame N]
+//   set-view trails|contacts|stride-marks on|off   (the viewport's overlays; a view setting, no undo)
 //   synthesize | export-synthesis PATH  (the current clip and settings; waits for the result)
 //   export-as original|synthesized PATH  (File > Export...: the clip as edited or the synthesized walk)
 //   browse-open PATH | open-recent N | drop PATH...   (opened as the UI does: File > Open...,
@@ -64,6 +65,11 @@ public:
     virtual Result<std::string> drop_files(const std::vector<std::string>& paths) { return no_app(paths.front()); }
     // File > Export...'s Export button.
     virtual Result<std::string> export_as(const ExportRequest& request) { return no_app(request.path); }
+    // Turns a viewport overlay ("trails", "contacts", "stride-marks") on or off.
+    virtual Status set_view(const std::string& name, bool shown) {
+        (void)shown;
+        return no_app(name);
+    }
     // The error dialog's message ("" when none is up), and its OK button.
     virtual std::string error_shown() const { return ""; }
     virtual void dismiss_error() {}

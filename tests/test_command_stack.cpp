@@ -416,3 +416,45 @@ TEST_CASE("scripts run through the editor and stop at the first bad line", "[app
         CHECK(unterminated.error().to_string() == "q.script:1:6: error: expected a closing \"");
     }
 }
+
+namespace {
+
+Result<SynthesisResult> synthesize_request(const Editor& editor) {
+    Result<SynthesisRequest> request = editor.synthesis_request();
+    if (!request) return request.error();
+    std::vector<Motion> clips;
+    for (const auto& clip : request->clips) clips.push_back(*clip);
+    return synthesize(clips, request->settings);
+}
+
+}  // namespace
+
+TEST_CASE("a PCA slider drag is one undo step and moves the synthesized strides", "[app-model][undo][pca]") {
+    // What the PCA panel does while a slider is dragged: one drag id, a new coefficient list
+    // per mouse move.
+    Editor editor;
+    REQUIRE(editor.open_clip(mocap(kWalk)));
+    REQUIRE(editor.set_parameter("method", "pca"));
+    REQUIRE(editor.set_parameter("frames", "600"));
+    const std::size_t steps = editor.history().size();
+    Result<SynthesisResult> random = synthesize_request(editor);
+    REQUIRE(random);
+
+    const int drag = editor.new_drag_id();
+    // 07_05's whole strides give the model one component (k strides give at most k-1).
+    for (const char* coefficients : {"0.5", "1", "1.5", "2"}) REQUIRE(editor.set_parameter("pca", coefficients, drag));
+    CHECK(editor.history().size() == steps + 1);
+    CHECK(editor.state().synthesis.pca_coefficients == std::vector<double>{2.0});
+    Result<SynthesisResult> dragged = synthesize_request(editor);
+    REQUIRE(dragged);
+    CHECK(dragged->motion.frame_count() == 600);
+    CHECK(dragged->motion.frames.allFinite());
+    // Two sigma along the component is no random draw: the walk differs.
+    CHECK((dragged->motion.frames - random->motion.frames).cwiseAbs().maxCoeff() > 1.0);
+
+    REQUIRE(editor.undo());
+    CHECK(editor.state().synthesis.pca_coefficients.empty());
+    Result<SynthesisResult> undone = synthesize_request(editor);
+    REQUIRE(undone);
+    CHECK(undone->motion.frames == random->motion.frames);
+}

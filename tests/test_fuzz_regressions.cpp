@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/model/project_file.h"
+#include "core/io/asf_amc.h"
 #include "core/io/bvh.h"
 #include "core/io/text_scanner.h"
 #include "support.h"
@@ -51,4 +52,18 @@ TEST_CASE("fuzz_numbers: a number has one sign at most", "[fuzz][numbers]") {
     CHECK(motion.error().message == "expected a number, found '+-1'");
     CHECK(motion.error().line == 10);
     CHECK(motion.error().column == 1);
+}
+
+// A bone's limits were kept one per dof read so far; a second 'dof' line after them (or a
+// second 'limits') left more limits than dofs, and building the joint read past the dofs.
+TEST_CASE("fuzz_asf: limits belong to one dof line, before them", "[fuzz][asf]") {
+    Result<AsfSkeleton> found = parse_asf(fuzz_input("asf-dof-after-limits.asf"), "found.asf");
+    REQUIRE_FALSE(found.ok());
+    CHECK(found.error().file == "found.asf");
+    CHECK(found.error().message == "expected 'dof' before 'limits', found another 'dof' after them");
+    Result<AsfSkeleton> twice = parse_asf(fuzz_input("asf-limits-twice.asf"), "twice.asf");
+    REQUIRE_FALSE(twice.ok());
+    CHECK(twice.error().message == "expected one 'limits' per bone, found a second");
+    CHECK(twice.error().line == 18);
+    CHECK(twice.error().column == 6);
 }

@@ -347,6 +347,8 @@ private:
             if (Failure f = read_vector("an axis angle", bone.axis_angles)) return f;
             if (Failure f = read_axis_order(bone.axis_order)) return f;
         } else if (k == "dof") {
+            // Each limit belongs to the dof at its place: a second dof line would orphan them.
+            if (!bone.limits.empty()) return m_in.error_at(where, "expected 'dof' before 'limits', found another 'dof' after them");
             if (Failure f = read_dofs(bone.dofs, "a dof such as rx or tz")) return f;
             return std::nullopt;
         } else if (k == "limits") {
@@ -362,6 +364,7 @@ private:
     // One "(min max)" pair per dof; pairs may span lines and parentheses may stand apart.
     Failure read_limits(RawBone& bone, TextLocation where) {
         if (bone.dofs.empty()) return m_in.error_at(where, "expected 'dof' before 'limits'");
+        if (!bone.limits.empty()) return m_in.error_at(where, "expected one 'limits' per bone, found a second");
         const size_t needed = 2 * bone.dofs.size();
         std::vector<double> values;
         while (values.size() < needed) {

@@ -259,7 +259,8 @@ private:
         if (m_search && m_search->stats().samples > 0) {
             const pixel_detail::SearchStats& s = m_search->stats();
             const auto share = [](long long part, long long whole) { return std::to_string(double(part) / double(whole)); };
-            m_out.notes.push_back("fast search: exact distances per sample " + share(s.rescored, s.samples) +
+            m_out.notes.push_back("fast search: samples settled by a verbatim continuation " + share(s.settled, s.samples) +
+                                  ", exact distances per sample " + share(s.rescored, s.samples) +
                                   ", samples rescored " + share(s.undecided, s.samples) +
                                   ", candidate rows in the last stage " + share(s.rows_kept, s.rows_total));
         }

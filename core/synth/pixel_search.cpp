@@ -185,6 +185,7 @@ FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_coef_reversed.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_margin.setZero(m_columns);
+    m_settled.assign(m_target_column.size(), -1);
 }
 
 FastPixelSearch::~FastPixelSearch() = default;
@@ -315,16 +316,46 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
         if (m_copy_end[static_cast<std::size_t>(y)] != m_shared_copy_end) m_shared_copy_end = -1;
     m_t = t;
     m_excluded = &excluded;
+    const bool every_target_settled = settle_verbatim_continuations(sources);
+    picks.resize(static_cast<std::size_t>(m_columns));
+    if (every_target_settled) {
+        for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
+        return;
+    }
     prepare_frame();
     probe_upper_bounds(sources);
     if (m_workers)
         m_workers->run();
     else
         search_part(*m_parts.front());
-    picks.resize(static_cast<std::size_t>(m_columns));
     for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
     m_stats.rows_total += m_candidates;
     for (const auto& part : m_parts) m_stats.rows_kept += part->rows;
+}
+
+// A target whose neighbour windows are all verbatim copies of the window before its
+// continuation (the candidate after its source) is at distance exactly 0 there, so the
+// threshold is 0, the continuation is a pick and the choice takes it (pixel.h): no search.
+// True when that settles every target.
+bool FastPixelSearch::settle_verbatim_continuations(const std::vector<int>& sources) {
+    bool all = true;
+    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        const int x = m_target_column[xi];
+        m_settled[xi] = verbatim_continuation(x, sources[static_cast<std::size_t>(x)]);
+        all = all && m_settled[xi] >= 0;
+    }
+    return all;
+}
+
+int FastPixelSearch::verbatim_continuation(int x, int source) const {
+    const std::vector<int>& of_row = m_s.candidates->of_row;
+    if (source < 0 || source + 1 >= static_cast<int>(of_row.size())) return -1;
+    const int next = of_row[static_cast<std::size_t>(source + 1)];
+    const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(x)];
+    if (next < 0 || (next >= ex_begin && next < ex_end)) return -1;
+    for (const auto& [y, w] : m_of_varying[static_cast<std::size_t>(x)])
+        if (m_copy_end[static_cast<std::size_t>(y)] != source) return -1;
+    return next;
 }
 
 // The lag coefficients 2 g_i o(t-i, y) and output window sums A(y) of this frame, and the
@@ -478,6 +509,10 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
 void FastPixelSearch::set_prune_bounds(Part& part) {
     const int first_candidate = part.blocks.empty() ? 0 : part.blocks.front().first_candidate;
     for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        if (m_settled[xi] >= 0) {  // keeps no row
+            part.bound[xi] = -std::numeric_limits<double>::infinity();
+            continue;
+        }
         const int x = m_target_column[xi];
         double upper = m_upper[xi];
         if (upper == std::numeric_limits<double>::infinity()) {
@@ -529,6 +564,10 @@ void FastPixelSearch::prune(Part& part) const {
 // widest bound the merge can need (that of this part's own lowest, which is >= the global one).
 void FastPixelSearch::local_lists(Part& part) const {
     for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        part.near[xi].clear();
+        part.lowest[xi] = kInfinity;
+        part.lowest_candidate[xi] = -1;
+        if (m_settled[xi] >= 0) continue;
         const int x = m_target_column[xi];
         const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(x)];
         const float* d = part.L.col(static_cast<Eigen::Index>(xi)).data();
@@ -544,7 +583,6 @@ void FastPixelSearch::local_lists(Part& part) const {
         part.lowest[xi] = lowest;
         part.lowest_candidate[xi] = where;
         std::vector<std::pair<int, float>>& near = part.near[xi];
-        near.clear();
         if (lowest == kInfinity) continue;
         const double margin = margin_of(x);
         const double slack = margin + 1e-12 * std::abs(static_cast<double>(lowest));
@@ -567,6 +605,11 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
     ++m_stats.samples;
     if (ties_everywhere(x)) return;
     const auto xi = static_cast<std::size_t>(m_target[x]);
+    if (m_settled[xi] >= 0) {
+        picks.push_back(m_settled[xi]);
+        ++m_stats.settled;
+        return;
+    }
     float lowest_f = kInfinity;
     for (const auto& part : m_parts) lowest_f = std::min(lowest_f, part->lowest[xi]);
     const double lowest = lowest_f, margin = margin_of(x);
@@ -576,7 +619,10 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
     for (const auto& part : m_parts)
         for (const auto& kd : part->near[xi])
             if (kd.second <= surely_out) m_near.push_back(kd);
-    if (std::all_of(m_near.begin(), m_near.end(), [&](const auto& kd) { return kd.second < surely_in; })) {
+    // The exact best is always a pick, and it is in m_near (its fast distance is within a
+    // margin of it, the lowest's within a margin of the lowest's exact one): alone, it is all.
+    if (m_near.size() == 1 ||
+        std::all_of(m_near.begin(), m_near.end(), [&](const auto& kd) { return kd.second < surely_in; })) {
         for (const auto& kd : m_near) picks.push_back(kd.first);
         return;
     }

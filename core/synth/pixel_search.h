@@ -56,6 +56,7 @@ struct SearchStats {
     long long rescored = 0;    // exact distances computed for the choices
     long long rows_kept = 0;   // candidate rows that reached the last stage, summed over frames
     long long rows_total = 0;  // candidate rows, summed over frames
+    long long settled = 0;     // choices settled by a verbatim continuation, without a search
 };
 
 class FastPixelSearch {
@@ -70,7 +71,10 @@ public:
     // `zout` before t (scaled like the inputs' z). sources[x] is the stacked row column x
     // copied at t - 1 (-1: none) and runs[x] how many consecutive input frames it has copied
     // up to there: they only speed the search up. picks[x] is left empty for a channel that
-    // ties_everywhere().
+    // ties_everywhere(). When x's continuation (the candidate after sources[x]) is allowed and
+    // at distance exactly 0 (every neighbour window a verbatim copy of the window before it),
+    // picks[x] is that one candidate: it is a pick and the choice takes a pick that continues
+    // (core/synth/pixel.cpp, choose), so the others are not listed.
     void find_picks(const Eigen::MatrixXd& zout, int t, const std::vector<std::pair<int, int>>& excluded,
                     const std::vector<int>& sources, const std::vector<int>& runs,
                     std::vector<std::vector<int>>& picks);
@@ -90,6 +94,8 @@ private:
     void precompute_window_squares();
     void make_weights();
     void make_parts();
+    bool settle_verbatim_continuations(const std::vector<int>& sources);
+    int verbatim_continuation(int x, int source) const;
     void prepare_frame();
     void search_part(Part& part);
     void window_distances(Part& part, int first, int last) const;
@@ -116,6 +122,7 @@ private:
     Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
     std::vector<int> m_probe;                  // this frame's probed candidates
     std::vector<double> m_upper;               // per target: an upper bound of the exact best
+    std::vector<int> m_settled;                // per target: its verbatim continuation this frame, or -1
     std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1
     int m_shared_copy_end = -1;                // r when every varying channel's is r, else -1
     Eigen::MatrixXd m_w_varying;

@@ -195,6 +195,26 @@ TEST_CASE("pixel fast path makes the brute-force scan's choices", "[synth][pixel
     }
 }
 
+TEST_CASE("pixel fast path makes the brute-force scan's choices over several clips", "[synth][pixel]") {
+    // The second clip repeats frames 40-340 of the first: every window there has an exact twin
+    // (distance 0 ties across clips), and neither clip's candidates fill whole blocks.
+    const Texture& in = walk();
+    Texture part = in;
+    part.values = in.values.middleRows(40, 301);
+    PixelParams p = params(4);
+    p.frames = 90;
+    p.neighborhood = 8;
+    p.max_run = 12;
+    const MethodOutput fast = *synthesize_pixel({in, part}, p);
+    p.reference = true;
+    const MethodOutput slow = *synthesize_pixel({in, part}, p);
+    CHECK(fast.provenance.frame == slow.provenance.frame);
+    CHECK(fast.provenance.clip == slow.provenance.clip);
+    CHECK(fast.values == slow.values);
+    CHECK(fast.seams == slow.seams);
+    CHECK((fast.provenance.clip.array() == 1).count() > 0);
+}
+
 TEST_CASE("pixel draws from several clips of one skeleton", "[synth][pixel]") {
     const std::string asf = test::mocap("cmu-amc/mocapPlayer/07-walk.asf");
     std::vector<Texture> clips;

@@ -24,21 +24,19 @@ constexpr int kBlockRows = 16;
 // At most this many distinct candidates are probed for the upper bounds of a frame.
 constexpr int kMaxProbeRows = 16;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+// One block's rows of one channel or target: one AVX-512 register.
+using Lanes = Eigen::Array<float, kBlockRows, 1>;
 
-// The cascade's stage ends as shares of the channels (by weight order). Measured on CMU 07_05
-// (75 varying channels): after 32% of them the rows some channel may still pick are about
-// 32%, after 53% 16%, after 64% under 1%.
-constexpr double kStageShares[] = {0.32, 0.53, 0.64};
+// The cascade's stage ends as shares of the channels (by weight order). A block leaves at the
+// first stage where no target can pick its rows, and a check costs one pass over the targets,
+// against the stage's channels x targets multiply-adds: ten even stages did 85 M block
+// operations on CMU 07_05 (1200 frames), three ({0.32, 0.53, 0.64}) 107 M, seventeen 88 M.
+constexpr double kStageShares[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 
 // The smallest float >= v: a float comparison against it implies the double one against v.
 float float_above(double v) {
     const float f = static_cast<float>(v);
     return static_cast<double>(f) < v ? std::nextafter(f, kInfinity) : f;
-}
-
-float min_of(const float* d, int count) {
-    if (count <= 0) return kInfinity;
-    return Eigen::Map<const Eigen::ArrayXf>(d, count).minCoeff();
 }
 
 }  // namespace
@@ -49,58 +47,18 @@ struct FastPixelSearch::Block {
 };
 
 // One thread's share of the candidates and its scratch. The parts write disjoint data: their
-// own matrices and the exact-distance cache rows of their own candidates.
+// own scratch and the exact-distance cache rows of their own candidates. Each block goes
+// through the whole cascade before the next (its partial sums stay in the first-level cache);
+// the bounds tighten as blocks finish.
 struct FastPixelSearch::Part {
     std::vector<Block> blocks;  // this part's candidates, increasing
-    std::vector<int> active;    // blocks still in the cascade
-    std::vector<int> offset;    // compact row of each active block's first candidate
-    int rows = 0;               // compact rows in use
-    Eigen::MatrixXf E, L;       // compact rows x channel slots, compact rows x targets
-    Eigen::ArrayXf slack;       // per compact row: min over targets of L - bound
-    std::vector<double> bound;  // per target: rows above it are no channel's pick
-    std::vector<float> lowest;  // per target, after the last stage
+    Eigen::Matrix<float, kBlockRows, Eigen::Dynamic> E, L;  // one block: rows x channel slots, rows x targets
+    std::vector<float> bound;    // per target: a block row whose partial sum is above is no pick
+    std::vector<float> collect;  // per target: a row at or below may be a pick (goes to near)
+    std::vector<float> lowest;   // per target: the lowest fast distance so far
     std::vector<int> lowest_candidate;  // per target: where (-1: none)
     std::vector<std::vector<std::pair<int, float>>> near;  // per target: (candidate, fast D) near the best
-
-    void reset_to_all_blocks() {
-        active.resize(blocks.size());
-        std::iota(active.begin(), active.end(), 0);
-        offset.resize(blocks.size());
-        rows = 0;
-        for (std::size_t b = 0; b < blocks.size(); ++b) {
-            offset[b] = rows;
-            rows += blocks[b].length;
-        }
-    }
-
-    // Calls visit(compact_row, first_candidate, count) for the runs of active rows whose
-    // candidates are outside [ex_begin, ex_end), in increasing order; candidate of compact row
-    // r + i is first_candidate + i. Adjacent blocks make one run.
-    template <class Visit>
-    void for_allowed_runs(int ex_begin, int ex_end, Visit visit) const {
-        const auto flush = [&](int row, int first, int count) {
-            const int end = first + count;
-            if (ex_end <= first || ex_begin >= end || ex_begin >= ex_end) {
-                visit(row, first, count);
-                return;
-            }
-            if (ex_begin > first) visit(row, first, ex_begin - first);
-            if (ex_end < end) visit(row + (ex_end - first), ex_end, end - ex_end);
-        };
-        int row = 0, first = 0, count = 0;
-        for (std::size_t a = 0; a < active.size(); ++a) {
-            const Block& b = blocks[static_cast<std::size_t>(active[a])];
-            if (count > 0 && offset[a] == row + count && b.first_candidate == first + count) {
-                count += b.length;
-                continue;
-            }
-            if (count > 0) flush(row, first, count);
-            row = offset[a];
-            first = b.first_candidate;
-            count = b.length;
-        }
-        if (count > 0) flush(row, first, count);
-    }
+    long long rows_kept = 0;     // rows that went through every stage this frame
 };
 
 // Runs job(part) for part = 0..parts-1 on each call of run(), part 0 on the caller and the
@@ -239,9 +197,13 @@ void FastPixelSearch::make_weights() {
     m_w_varying.setZero(m_columns, varying);
     long long nonzeros = 0;
     std::size_t most = 0;
+    m_slot_weights.resize(static_cast<std::size_t>(targets));
     for (int x = 0; x < m_columns; ++x) {
         for (const auto& [y, w] : m_of_varying[x]) {
-            if (m_target[x] >= 0) m_wt(m_slot[y], m_target[x]) = static_cast<float>(w);
+            if (m_target[x] >= 0) {
+                m_wt(m_slot[y], m_target[x]) = static_cast<float>(w);
+                m_slot_weights[static_cast<std::size_t>(m_target[x])].emplace_back(m_slot[y], static_cast<float>(w));
+            }
             m_w_varying(x, m_slot[y]) = w;
         }
         nonzeros += static_cast<long long>(m_of_varying[x].size());
@@ -277,12 +239,10 @@ void FastPixelSearch::make_parts() {
         auto part = std::make_unique<Part>();
         part->blocks.assign(blocks.begin() + static_cast<std::ptrdiff_t>(count * p / parts),
                             blocks.begin() + static_cast<std::ptrdiff_t>(count * (p + 1) / parts));
-        int rows = 0;
-        for (const Block& b : part->blocks) rows += b.length;
-        part->E.resize(rows, varying);
-        part->L.resize(rows, targets);
-        part->slack.resize(rows);
+        part->E.setZero(kBlockRows, varying);
+        part->L.setZero(kBlockRows, targets);
         part->bound.resize(static_cast<std::size_t>(targets));
+        part->collect.resize(static_cast<std::size_t>(targets));
         part->lowest.resize(static_cast<std::size_t>(targets));
         part->lowest_candidate.assign(static_cast<std::size_t>(targets), -1);
         part->near.resize(static_cast<std::size_t>(targets));
@@ -297,10 +257,6 @@ void FastPixelSearch::make_parts() {
                 m_parts.front()->blocks.insert(m_parts.front()->blocks.end(), last.blocks.begin(), last.blocks.end());
                 m_parts.pop_back();
             }
-            Part& only = *m_parts.front();
-            only.E.resize(m_candidates, varying);
-            only.L.resize(m_candidates, targets);
-            only.slack.resize(m_candidates);
         }
     }
 }
@@ -330,7 +286,7 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
         search_part(*m_parts.front());
     for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
     m_stats.rows_total += m_candidates;
-    for (const auto& part : m_parts) m_stats.rows_kept += part->rows;
+    for (const auto& part : m_parts) m_stats.rows_kept += part->rows_kept;
 }
 
 // A target whose neighbour windows are all verbatim copies of the window before its
@@ -377,26 +333,59 @@ void FastPixelSearch::prepare_frame() {
 }
 
 void FastPixelSearch::search_part(Part& part) {
-    part.reset_to_all_blocks();
+    start_part(part);
+    for (const Block& b : part.blocks) {
+        if (!cascade_block(part, b)) continue;
+        part.rows_kept += b.length;
+        collect_block(part, b);
+    }
+}
+
+// Each target starts from the probes' upper bound of its best; a settled one keeps no row.
+void FastPixelSearch::start_part(Part& part) const {
+    part.rows_kept = 0;
+    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        part.near[xi].clear();
+        part.lowest[xi] = kInfinity;
+        part.lowest_candidate[xi] = -1;
+        if (m_settled[xi] >= 0) {
+            part.bound[xi] = -kInfinity;
+            part.collect[xi] = -kInfinity;
+        } else {
+            set_bounds(part, xi, m_upper[xi], kInfinity);
+        }
+    }
+}
+
+// A row whose partial sum exceeds (1 + epsilon) times an upper bound of the best, margins
+// included, is no pick of that target: its exact distance is at least the partial sum minus
+// the margin. The merge lists the rows up to surely_out of the final lowest fast distance,
+// which is at most the lowest so far and at most the upper bound plus a margin.
+void FastPixelSearch::set_bounds(Part& part, std::size_t xi, double upper, float lowest) const {
+    const int x = m_target_column[xi];
+    const double margin = margin_of(x);
+    part.bound[xi] = float_above(threshold_of(upper) + 2.0 * margin + 1e-12 * upper);
+    part.collect[xi] = float_above(surely_out(x, std::min(static_cast<double>(lowest), upper + margin)));
+}
+
+// The stages on one block; false as soon as no target can pick any of its rows.
+bool FastPixelSearch::cascade_block(Part& part, const Block& b) const {
     const int stages = static_cast<int>(m_stage_end.size());
     for (int s = 0; s < stages; ++s) {
         const int first = s == 0 ? 0 : m_stage_end[static_cast<std::size_t>(s - 1)];
         const int last = m_stage_end[static_cast<std::size_t>(s)];
-        window_distances(part, first, last);
-        accumulate(part, first, last, s == 0);
-        if (s + 1 == stages) break;
-        if (s == 0) set_prune_bounds(part);
-        prune(part);
+        block_distances(part, b, first, last);
+        block_accumulate(part, first, last, s == 0);
+        if (s + 1 < stages && block_ruled_out(part, b.length)) return false;
     }
-    local_lists(part);
+    return true;
 }
 
 // E(k, y) = S(k, y) + a - sum_i coef_i z(k - i) for one block of candidates (z points at the
 // block's first stacked row). Four accumulators over the lags: the chain of n dependent
-// multiply-adds would otherwise wait on each one's latency.
+// multiply-adds would otherwise wait on each one's latency. A short block's other lanes are 0.
 static void block_window_distance(const float* z, const float* s, float a, const float* coef, int n, float* e,
                                   int length) {
-    using Lanes = Eigen::Array<float, kBlockRows, 1>;
     using ConstLanes = Eigen::Map<const Lanes>;
     if (length == kBlockRows) {
         Lanes acc0 = ConstLanes(s) + a, acc1 = Lanes::Zero(), acc2 = Lanes::Zero(), acc3 = Lanes::Zero();
@@ -417,41 +406,94 @@ static void block_window_distance(const float* z, const float* s, float a, const
         for (int i = 1; i <= n; ++i) acc -= coef[i - 1] * z[k - i];
         e[k] = acc;
     }
+    std::fill(e + length, e + kBlockRows, 0.0f);
 }
 
-// E for channel slots [first, last) on the part's active rows.
-void FastPixelSearch::window_distances(Part& part, int first, int last) const {
+// E for channel slots [first, last) on one block.
+void FastPixelSearch::block_distances(Part& part, const Block& b, int first, int last) const {
     for (int j = first; j < last; ++j) {
-        const float a = static_cast<float>(m_A(j));
-        const float* z = m_zf.col(m_varying[static_cast<std::size_t>(j)]).data();
-        const float* coef = m_coef.col(j).data();
-        const float* s = m_S.col(j).data();
-        float* e = part.E.col(j).data();
-        for (std::size_t i = 0; i < part.active.size(); ++i) {
-            const Block& b = part.blocks[static_cast<std::size_t>(part.active[i])];
-            block_window_distance(z + b.first_row, s + b.first_candidate, a, coef, m_n, e + part.offset[i], b.length);
-        }
+        const float* z = m_zf.col(m_varying[static_cast<std::size_t>(j)]).data() + b.first_row;
+        const float* s = m_S.col(j).data() + b.first_candidate;
+        block_window_distance(z, s, static_cast<float>(m_A(j)), m_coef.col(j).data(), m_n, part.E.col(j).data(),
+                              b.length);
     }
 }
 
-// L += E(:, first..last) W^T(first..last, :): one matrix product, or the neighbour sums.
-void FastPixelSearch::accumulate(Part& part, int first, int last, bool first_stage) const {
-    const int rows = part.rows;
-    if (m_dense) {
-        const auto e = part.E.block(0, first, rows, last - first);
-        const auto w = m_wt.middleRows(first, last - first);
-        if (first_stage)
-            part.L.topRows(rows).noalias() = e * w;
-        else
-            part.L.topRows(rows).noalias() += e * w;
+// L += E(:, first..last) W^T(first..last, :) on one block: four targets per pass, so each
+// column of E is loaded once for four multiply-adds; or the neighbour sums.
+void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool first_stage) const {
+    const int targets = static_cast<int>(m_target_column.size());
+    if (!m_dense) {
+        for (int xi = 0; xi < targets; ++xi) {
+            Lanes sum = Lanes::Zero();
+            for (const auto& [j, w] : m_slot_weights[static_cast<std::size_t>(xi)])
+                if (j >= first && j < last) sum += w * part.E.col(j).array();
+            part.L.col(xi) = first_stage ? sum : Lanes(part.L.col(xi).array() + sum);
+        }
         return;
     }
-    for (int x = 0; x < m_columns; ++x) {
-        if (m_target[x] < 0) continue;
-        auto d = part.L.col(m_target[x]).head(rows);
-        d.setZero();
-        for (const auto& [y, w] : m_of_varying[x])
-            if (m_slot[y] >= first && m_slot[y] < last) d += static_cast<float>(w) * part.E.col(m_slot[y]).head(rows);
+    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
+    int xi = 0;
+    for (; xi + 4 <= targets; xi += 4) {
+        Lanes l0 = start(xi), l1 = start(xi + 1), l2 = start(xi + 2), l3 = start(xi + 3);
+        const float* w0 = m_wt.col(xi).data();
+        const float* w1 = m_wt.col(xi + 1).data();
+        const float* w2 = m_wt.col(xi + 2).data();
+        const float* w3 = m_wt.col(xi + 3).data();
+        for (int j = first; j < last; ++j) {
+            const Lanes e = part.E.col(j).array();
+            l0 += e * w0[j];
+            l1 += e * w1[j];
+            l2 += e * w2[j];
+            l3 += e * w3[j];
+        }
+        part.L.col(xi) = l0;
+        part.L.col(xi + 1) = l1;
+        part.L.col(xi + 2) = l2;
+        part.L.col(xi + 3) = l3;
+    }
+    for (; xi < targets; ++xi) {
+        Lanes l = start(xi);
+        const float* w = m_wt.col(xi).data();
+        for (int j = first; j < last; ++j) l += part.E.col(j).array() * w[j];
+        part.L.col(xi) = l;
+    }
+}
+
+// True when no row of the block is at or below some target's bound (L - bound > 0 for every
+// target: float subtraction keeps the sign). Lanes past a short block's end do not count.
+bool FastPixelSearch::block_ruled_out(const Part& part, int length) const {
+    Lanes slack = Lanes::Constant(kInfinity);
+    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi)
+        slack = slack.min(part.L.col(static_cast<Eigen::Index>(xi)).array() - part.bound[xi]);
+    return (slack.head(length) > 0.0f).all();
+}
+
+// Per target: the block's allowed rows into the lowest so far and the near list; a new
+// lowest tightens the target's bounds for the blocks after.
+void FastPixelSearch::collect_block(Part& part, const Block& b) const {
+    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        if (m_settled[xi] >= 0) continue;
+        const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(m_target_column[xi])];
+        const auto d = part.L.col(static_cast<Eigen::Index>(xi)).array();
+        const bool whole = b.length == kBlockRows && (ex_end <= b.first_candidate ||
+                                                      ex_begin >= b.first_candidate + b.length || ex_begin >= ex_end);
+        if (whole && d.minCoeff() > part.collect[xi]) continue;  // the common case: nothing near
+        const float before = part.lowest[xi];
+        for (int i = 0; i < b.length; ++i) {
+            const int k = b.first_candidate + i;
+            if (k >= ex_begin && k < ex_end) continue;
+            if (d[i] < part.lowest[xi]) {
+                part.lowest[xi] = d[i];
+                part.lowest_candidate[xi] = k;
+            }
+            if (d[i] <= part.collect[xi]) part.near[xi].emplace_back(k, d[i]);
+        }
+        if (part.lowest[xi] < before) {
+            const float lowest = part.lowest[xi];
+            const double upper = std::min(m_upper[xi], static_cast<double>(lowest) + margin_of(m_target_column[xi]));
+            set_bounds(part, xi, upper, lowest);
+        }
     }
 }
 
@@ -477,7 +519,7 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
             if (k >= 0) add_after_row(m_s.candidates->row[static_cast<std::size_t>(k)]);
     const int targets = static_cast<int>(m_target_column.size()), probes = static_cast<int>(m_probe.size());
     m_upper.assign(static_cast<std::size_t>(targets), std::numeric_limits<double>::infinity());
-    if (probes == 0 || !m_dense) return;
+    if (probes == 0) return;
     const int varying = static_cast<int>(m_varying.size());
     m_probe_E.resize(probes, varying);
     for (int j = 0; j < varying; ++j) {
@@ -503,97 +545,6 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
     }
 }
 
-// A row whose partial sum L exceeds (1 + epsilon) times an upper bound of the best, margins
-// included, is no pick of that target: L - margin <= its exact distance. A target no probe
-// bounds gets the exact distance at its own lowest row after the first stage.
-void FastPixelSearch::set_prune_bounds(Part& part) {
-    const int first_candidate = part.blocks.empty() ? 0 : part.blocks.front().first_candidate;
-    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
-        if (m_settled[xi] >= 0) {  // keeps no row
-            part.bound[xi] = -std::numeric_limits<double>::infinity();
-            continue;
-        }
-        const int x = m_target_column[xi];
-        double upper = m_upper[xi];
-        if (upper == std::numeric_limits<double>::infinity()) {
-            const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(x)];
-            const float* d = part.L.col(static_cast<Eigen::Index>(xi)).data();
-            float best = kInfinity;
-            int best_row = -1;
-            part.for_allowed_runs(ex_begin, ex_end, [&](int row, int, int count) {
-                const float m = min_of(d + row, count);
-                if (m < best) {
-                    best = m;
-                    best_row = static_cast<int>(std::find(d + row, d + row + count, m) - d);
-                }
-            });
-            // Before any pruning compact row r is candidate first_candidate + r.
-            if (best_row >= 0) upper = exact_distance(x, first_candidate + best_row);
-        }
-        part.bound[xi] = threshold_of(upper) + 2.0 * margin_of(x) + 1e-12 * upper;
-    }
-}
-
-// Keeps the blocks with a row some target may still pick (L <= bound for some target, i.e.
-// L - bound <= 0: float subtraction keeps the sign), packed to the front.
-void FastPixelSearch::prune(Part& part) const {
-    const int rows = part.rows;
-    auto slack = part.slack.head(rows);
-    slack.setConstant(kInfinity);
-    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi)
-        slack = slack.min(part.L.col(static_cast<Eigen::Index>(xi)).head(rows).array() - float_above(part.bound[xi]));
-    std::size_t kept = 0;
-    int packed = 0;
-    for (std::size_t a = 0; a < part.active.size(); ++a) {
-        const int row = part.offset[a], length = part.blocks[static_cast<std::size_t>(part.active[a])].length;
-        if (slack.segment(row, length).minCoeff() > 0.0f) continue;
-        if (packed != row)  // forward moves: packed < row, so nothing unread is overwritten
-            for (Eigen::Index xi = 0; xi < part.L.cols(); ++xi)
-                std::copy_n(part.L.col(xi).data() + row, length, part.L.col(xi).data() + packed);
-        part.active[kept] = part.active[a];
-        part.offset[kept] = packed;
-        ++kept;
-        packed += length;
-    }
-    part.active.resize(kept);
-    part.offset.resize(kept);
-    part.rows = packed;
-}
-
-// Per target: the lowest fast distance over the part's allowed rows, and the rows within the
-// widest bound the merge can need (that of this part's own lowest, which is >= the global one).
-void FastPixelSearch::local_lists(Part& part) const {
-    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
-        part.near[xi].clear();
-        part.lowest[xi] = kInfinity;
-        part.lowest_candidate[xi] = -1;
-        if (m_settled[xi] >= 0) continue;
-        const int x = m_target_column[xi];
-        const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(x)];
-        const float* d = part.L.col(static_cast<Eigen::Index>(xi)).data();
-        float lowest = kInfinity;
-        int where = -1;
-        part.for_allowed_runs(ex_begin, ex_end, [&](int row, int candidate, int count) {
-            const float m = min_of(d + row, count);
-            if (m < lowest) {
-                lowest = m;
-                where = candidate + static_cast<int>(std::find(d + row, d + row + count, m) - (d + row));
-            }
-        });
-        part.lowest[xi] = lowest;
-        part.lowest_candidate[xi] = where;
-        std::vector<std::pair<int, float>>& near = part.near[xi];
-        if (lowest == kInfinity) continue;
-        const double margin = margin_of(x);
-        const double slack = margin + 1e-12 * std::abs(static_cast<double>(lowest));
-        const float bound = float_above(threshold_of(lowest + slack) + slack);
-        part.for_allowed_runs(ex_begin, ex_end, [&](int row, int candidate, int count) {
-            for (int i = 0; i < count; ++i)
-                if (d[row + i] <= bound) near.emplace_back(candidate + i, d[row + i]);
-        });
-    }
-}
-
 // The picks of column x from the parts' lists. The exact best lies in [lowest - margin,
 // lowest + margin], so the threshold lies in [threshold_of(lowest - margin),
 // threshold_of(lowest + margin)]: a candidate more than a margin below that range is surely
@@ -614,11 +565,11 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
     for (const auto& part : m_parts) lowest_f = std::min(lowest_f, part->lowest[xi]);
     const double lowest = lowest_f, margin = margin_of(x);
     const double slack = margin + 1e-12 * std::abs(lowest);
-    const double surely_in = threshold_of(lowest - slack) - slack, surely_out = threshold_of(lowest + slack) + slack;
+    const double surely_in = threshold_of(lowest - slack) - slack, out = surely_out(x, lowest);
     m_near.clear();
     for (const auto& part : m_parts)
         for (const auto& kd : part->near[xi])
-            if (kd.second <= surely_out) m_near.push_back(kd);
+            if (kd.second <= out) m_near.push_back(kd);
     // The exact best is always a pick, and it is in m_near (its fast distance is within a
     // margin of it, the lowest's within a margin of the lowest's exact one): alone, it is all.
     if (m_near.size() == 1 ||
@@ -648,20 +599,32 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
 
 // The reference's D_x(k) without its exact zeros (x + 0.0 == x): the same double, bit for bit.
 // Zero are the constant channels and those whose window is a verbatim copy of the one before
-// k (every difference is 0). The other channel distances are cached per frame.
+// k (every difference is 0). The other channel distances are cached per frame; the missing
+// ones are computed four at a time.
 double FastPixelSearch::exact_distance(int x, int k) {
     const int row = m_s.candidates->row[static_cast<std::size_t>(k)];
     if (m_shared_copy_end >= 0 && m_shared_copy_end == row - 1) return 0.0;  // every varying window copied
+    m_missing.clear();
+    for (const auto& [y, w] : m_of_varying[x])
+        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1 && m_stamp(y, k) != m_t) m_missing.push_back(y);
+    fill_cache(k, row);
     double sum = 0.0;
-    for (const auto& [y, w] : m_of_varying[x]) {
-        if (m_copy_end[static_cast<std::size_t>(y)] == row - 1) continue;
-        if (m_stamp(y, k) != m_t) {
-            m_stamp(y, k) = m_t;
-            m_cache(y, k) = channel_window_distance(*m_zout, m_t, m_s.inputs->z, row, y, m_s.lag_weights);
-        }
-        sum += w * m_cache(y, k);
-    }
+    for (const auto& [y, w] : m_of_varying[x])
+        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1) sum += w * m_cache(y, k);
     return sum;
+}
+
+void FastPixelSearch::fill_cache(int k, int row) {
+    const Eigen::MatrixXd& z = m_s.inputs->z;
+    const std::size_t count = m_missing.size();
+    double d[4];
+    std::size_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+        channel_window_distances<4>(*m_zout, m_t, z, row, m_missing.data() + i, m_s.lag_weights, d);
+        for (int c = 0; c < 4; ++c) m_cache(m_missing[i + c], k) = d[c];
+    }
+    for (; i < count; ++i) m_cache(m_missing[i], k) = channel_window_distance(*m_zout, m_t, z, row, m_missing[i], m_s.lag_weights);
+    for (int y : m_missing) m_stamp(y, k) = m_t;
 }
 
 }  // namespace motex::pixel_detail

@@ -7,13 +7,15 @@
 //   E(k, y) = S(k, y) + A(y) - 2 C(k, y)      the window distance of channel y to candidate k
 //   L_x(k)  = sum over the channels summed so far of w_xy E(k, y)
 // with S the inputs' Gaussian-weighted window sums of squares (precomputed), A the output
-// window's and C the cross term (n shifted column sums), the partial sums one matrix product
-// per stage. Every term is >= 0, so L_x(k) only grows towards D_x(k): after the first stage an
-// exact upper bound of each channel's best (the exact distance at its most promising
-// candidates) rules out, at each stage, the candidate rows no channel can still pick, and the
-// later stages run on the few rows left (on a CMU walk 1 in 100 after 64% of the channels).
-// Float error is bounded (|fast - exact| <= margin per channel); the candidates the bound
-// cannot place are rescored with the definition's double sums, so the picks are exact.
+// window's and C the cross term (n shifted column sums). Candidates go in blocks of 16 rows
+// (one register per channel or target) through the stages one block at a time. Every term is
+// >= 0, so L_x(k) only grows towards D_x(k): an upper bound of each channel's best (the fast
+// distance at the candidates that continue what the channels copied, then the lowest full
+// sums so far) rules out, after each stage, a block no channel can still pick from; on a CMU
+// walk a sixth of the rows reach the last stage. Float error is bounded (|fast - exact| <=
+// margin per channel); the candidates the bound cannot place are rescored with the
+// definition's double sums, so the picks are exact.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -28,14 +30,25 @@ namespace motex::pixel_detail {
 // Channel y's Gaussian-weighted distance between the output window before frame t and the
 // input window before stacked row `row`: the definition's double sum, one code for the
 // reference and the fast path so both see the same doubles.
+template <int Count>
+inline void channel_window_distances(const Eigen::MatrixXd& zout, int t, const Eigen::MatrixXd& z, int row,
+                                     const int* ys, const Eigen::VectorXd& g, double* out) {
+    // Several channels' sums side by side (each in its own order) overlap their chains of
+    // dependent additions; the operations per channel are those of one alone.
+    double sum[Count] = {};
+    for (int i = 1; i <= static_cast<int>(g.size()); ++i)
+        for (int c = 0; c < Count; ++c) {
+            const double d = zout(t - i, ys[c]) - z(row - i, ys[c]);
+            sum[c] += g[i - 1] * (d * d);
+        }
+    for (int c = 0; c < Count; ++c) out[c] = sum[c];
+}
+
 inline double channel_window_distance(const Eigen::MatrixXd& zout, int t, const Eigen::MatrixXd& z, int row, int y,
                                       const Eigen::VectorXd& g) {
-    double sum = 0.0;
-    for (int i = 1; i <= static_cast<int>(g.size()); ++i) {
-        const double d = zout(t - i, y) - z(row - i, y);
-        sum += g[i - 1] * (d * d);
-    }
-    return sum;
+    double out = 0.0;
+    channel_window_distances<1>(zout, t, z, row, &y, g, &out);
+    return out;
 }
 
 // A channel's neighbours: (y, w_xy > 0), y increasing.
@@ -98,15 +111,23 @@ private:
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
     void search_part(Part& part);
-    void window_distances(Part& part, int first, int last) const;
-    void accumulate(Part& part, int first, int last, bool first_stage) const;
+    void start_part(Part& part) const;
+    void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
+    bool cascade_block(Part& part, const Block& b) const;
+    void block_distances(Part& part, const Block& b, int first, int last) const;
+    void block_accumulate(Part& part, int first, int last, bool first_stage) const;
+    bool block_ruled_out(const Part& part, int length) const;
+    void collect_block(Part& part, const Block& b) const;
     void probe_upper_bounds(const std::vector<int>& sources);
-    void set_prune_bounds(Part& part);
-    void prune(Part& part) const;
-    void local_lists(Part& part) const;
     void merge(int x, std::vector<int>& picks);
     double exact_distance(int x, int k);
+    void fill_cache(int k, int row);
     double threshold_of(double best) const { return (1.0 + m_s.epsilon) * best; }
+    // A fast distance above this is surely no pick of x when `lowest` is the lowest one.
+    double surely_out(int x, double lowest) const {
+        const double slack = margin_of(x) + 1e-12 * std::abs(lowest);
+        return threshold_of(lowest + slack) + slack;
+    }
     // |fast - exact| <= this for channel x this frame (doubled for safety).
     double margin_of(int x) const { return 2.0 * m_margin(x) + 1e-300; }
 
@@ -117,6 +138,7 @@ private:
     std::vector<int> m_target;                 // column -> target index (column of L), or -1
     std::vector<int> m_target_column;          // target index -> column
     std::vector<NeighbourList> m_of_varying;   // neighbours without the constant channels
+    std::vector<std::vector<std::pair<int, float>>> m_slot_weights;  // per target: (slot, w) of its neighbours
     std::vector<int> m_stage_end;              // cascade: the channel slots summed by each stage end here
     bool m_dense = true;
     Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
@@ -139,6 +161,7 @@ private:
     int m_t = 0;
     std::vector<std::pair<int, float>> m_near;
     std::vector<double> m_near_exact;
+    std::vector<int> m_missing;  // exact_distance: the channels not cached yet
     SearchStats m_stats;
 };
 

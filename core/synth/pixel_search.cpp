@@ -46,12 +46,11 @@ struct FastPixelSearch::Block {
     int first_candidate = 0, first_row = 0, length = 0;
 };
 
-// One thread's share of the candidates and its scratch. The parts write disjoint data: their
-// own scratch and the exact-distance cache rows of their own candidates. Each block goes
-// through the whole cascade before the next (its partial sums stay in the first-level cache);
-// the bounds tighten as blocks finish.
+// One thread's scratch and its findings over the blocks it took this frame. Each block goes
+// through the whole cascade before the next (its sums stay in registers and the first-level
+// cache); the part's bounds tighten as its blocks finish.
 struct FastPixelSearch::Part {
-    std::vector<Block> blocks;  // this part's candidates, increasing
+    std::uint32_t frame = 0;  // the frame the findings are of (frames count from 1)
     Eigen::Matrix<float, kBlockRows, Eigen::Dynamic> E, L;  // one block: rows x channel slots, rows x targets
     std::vector<float> bound;    // per target: a block row whose partial sum is above is no pick
     std::vector<float> collect;  // per target: a row at or below may be a pick (goes to near)
@@ -61,9 +60,60 @@ struct FastPixelSearch::Part {
     long long rows_kept = 0;     // rows that went through every stage this frame
 };
 
-// Runs job(part) for part = 0..parts-1 on each call of run(), part 0 on the caller and the
-// others on threads kept alive between calls (a frame's work is tens of microseconds:
-// starting threads per frame would cost more). run() returns when all are done.
+namespace {
+
+// A frame's hand-over is due again in tens of microseconds; a futex wake-up can take as long
+// (more in a virtual machine), so a waiting thread spins a little before it sleeps.
+template <class Busy>
+void spin_while(Busy busy) {
+    for (int i = 0; i < 20000 && busy(); ++i) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
+}
+
+}  // namespace
+
+// The blocks of one frame, taken one at a time by whichever threads are running, so a thread
+// the system has paused holds the frame up by at most the block it took, not by a fixed share.
+// Each take is tagged with the frame: a thread that wakes late cannot take a block of the next.
+class FastPixelSearch::BlockQueue {
+public:
+    explicit BlockQueue(int blocks) : m_blocks(static_cast<std::uint64_t>(blocks)) {}
+
+    // Before the threads are woken for the frame.
+    void open(std::uint32_t frame) { m_ticket.store(std::uint64_t{frame} << 32); }
+    std::uint32_t frame() const { return static_cast<std::uint32_t>(m_ticket.load() >> 32); }
+
+    // The next block of `frame`, or -1 when it has none left (or is over).
+    int take(std::uint32_t frame) {
+        std::uint64_t ticket = m_ticket.load();
+        for (;;) {
+            if ((ticket >> 32) != frame || (ticket & 0xffffffffu) >= m_blocks) return -1;
+            if (m_ticket.compare_exchange_weak(ticket, ticket + 1)) return static_cast<int>(ticket & 0xffffffffu);
+        }
+    }
+
+    // A thread is inside from before its first take to after its last block: the frame is
+    // done when none is inside and no block is left.
+    void enter() { m_inside.fetch_add(1); }
+    void leave() {
+        if (m_inside.fetch_sub(1) == 1) m_inside.notify_all();
+    }
+    void wait_until_empty() {
+        spin_while([&] { return m_inside.load() != 0; });
+        for (int inside = m_inside.load(); inside != 0; inside = m_inside.load()) m_inside.wait(inside);
+    }
+
+private:
+    const std::uint64_t m_blocks;
+    std::atomic<std::uint64_t> m_ticket{0};  // frame << 32 | next block
+    std::atomic<int> m_inside{0};
+};
+
+// Runs job(part) on threads 1..parts-1 at each wake(), threads kept alive between frames (a
+// frame's work is tens of microseconds: starting threads per frame would cost more).
 class FastPixelSearch::Workers {
 public:
     ~Workers() { stop(); }
@@ -80,28 +130,12 @@ public:
         return true;
     }
 
-    void run() {
-        m_remaining.store(static_cast<int>(m_threads.size()));
+    void wake() {
         m_generation.fetch_add(1);
         m_generation.notify_all();
-        m_job(0);
-        spin_while([&] { return m_remaining.load(std::memory_order_acquire) != 0; });
-        for (int left = m_remaining.load(); left != 0; left = m_remaining.load()) m_remaining.wait(left);
     }
 
 private:
-    // A frame's hand-over is due again in tens of microseconds; a futex wake-up can take as
-    // long (more in a virtual machine), so both sides spin a little before they sleep.
-    template <class Busy>
-    static void spin_while(Busy busy) {
-        for (int i = 0; i < 20000 && busy(); ++i) cpu_relax();
-    }
-    static void cpu_relax() {
-#if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
-#endif
-    }
-
     void serve(int part) {
         unsigned seen = 0;
         for (;;) {
@@ -110,7 +144,6 @@ private:
             seen = m_generation.load();
             if (m_stop.load()) return;
             m_job(part);
-            if (m_remaining.fetch_sub(1) == 1) m_remaining.notify_one();
         }
     }
 
@@ -125,7 +158,6 @@ private:
     std::function<void(int)> m_job;
     std::vector<std::thread> m_threads;
     std::atomic<unsigned> m_generation{0};
-    std::atomic<int> m_remaining{0};
     std::atomic<bool> m_stop{false};
 };
 
@@ -227,18 +259,15 @@ void FastPixelSearch::make_weights() {
 // Threads: setup.threads (0: the hardware's), at most one per 128 candidates (fewer rows do
 // not pay for the hand-over); the blocks split evenly between them.
 void FastPixelSearch::make_parts() {
-    std::vector<Block> blocks;
     for (const CandidateSegment& seg : m_s.candidates->segments)
         for (int off = 0; off < seg.length; off += kBlockRows)
-            blocks.push_back({seg.first_candidate + off, seg.first_row + off, std::min(kBlockRows, seg.length - off)});
+            m_blocks.push_back({seg.first_candidate + off, seg.first_row + off, std::min(kBlockRows, seg.length - off)});
+    m_queue = std::make_unique<BlockQueue>(static_cast<int>(m_blocks.size()));
     const int wanted = m_s.threads > 0 ? m_s.threads : static_cast<int>(std::thread::hardware_concurrency());
     const int parts = std::clamp(std::min(wanted, m_candidates / 128), 1, 64);
     const int varying = static_cast<int>(m_varying.size()), targets = static_cast<int>(m_target_column.size());
-    const std::size_t count = blocks.size();
     for (int p = 0; p < parts; ++p) {
         auto part = std::make_unique<Part>();
-        part->blocks.assign(blocks.begin() + static_cast<std::ptrdiff_t>(count * p / parts),
-                            blocks.begin() + static_cast<std::ptrdiff_t>(count * (p + 1) / parts));
         part->E.setZero(kBlockRows, varying);
         part->L.setZero(kBlockRows, targets);
         part->bound.resize(static_cast<std::size_t>(targets));
@@ -250,13 +279,9 @@ void FastPixelSearch::make_parts() {
     }
     if (parts > 1) {
         m_workers = std::make_unique<Workers>();
-        if (!m_workers->start(parts, [this](int p) { search_part(*m_parts[static_cast<std::size_t>(p)]); })) {
+        if (!m_workers->start(parts, [this](int p) { join_frame(*m_parts[static_cast<std::size_t>(p)]); })) {
             m_workers.reset();
-            while (m_parts.size() > 1) {  // one part takes every block
-                Part& last = *m_parts.back();
-                m_parts.front()->blocks.insert(m_parts.front()->blocks.end(), last.blocks.begin(), last.blocks.end());
-                m_parts.pop_back();
-            }
+            m_parts.resize(1);
         }
     }
 }
@@ -280,13 +305,14 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
     }
     prepare_frame();
     probe_upper_bounds(sources);
-    if (m_workers)
-        m_workers->run();
-    else
-        search_part(*m_parts.front());
+    m_queue->open(++m_frame);
+    if (m_workers) m_workers->wake();
+    join_frame(*m_parts.front());
+    m_queue->wait_until_empty();
     for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
     m_stats.rows_total += m_candidates;
-    for (const auto& part : m_parts) m_stats.rows_kept += part->rows_kept;
+    for (const auto& part : m_parts)
+        if (part->frame == m_frame) m_stats.rows_kept += part->rows_kept;
 }
 
 // A target whose neighbour windows are all verbatim copies of the window before its
@@ -332,13 +358,22 @@ void FastPixelSearch::prepare_frame() {
     if (!m_varying.empty()) m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
 }
 
-void FastPixelSearch::search_part(Part& part) {
-    start_part(part);
-    for (const Block& b : part.blocks) {
+// Takes blocks of the open frame until none is left; a part that takes none keeps its last
+// frame's number, and the merge passes it over.
+void FastPixelSearch::join_frame(Part& part) {
+    m_queue->enter();
+    const std::uint32_t frame = m_queue->frame();
+    for (int i = m_queue->take(frame); i >= 0; i = m_queue->take(frame)) {
+        if (part.frame != frame) {
+            start_part(part);
+            part.frame = frame;
+        }
+        const Block& b = m_blocks[static_cast<std::size_t>(i)];
         if (!cascade_block(part, b)) continue;
         part.rows_kept += b.length;
         collect_block(part, b);
     }
+    m_queue->leave();
 }
 
 // Each target starts from the probes' upper bound of its best; a settled one keeps no row.
@@ -423,16 +458,16 @@ void FastPixelSearch::block_distances(Part& part, const Block& b, int first, int
 // column of E is loaded once for four multiply-adds; or the neighbour sums.
 void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool first_stage) const {
     const int targets = static_cast<int>(m_target_column.size());
+    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
     if (!m_dense) {
         for (int xi = 0; xi < targets; ++xi) {
-            Lanes sum = Lanes::Zero();
+            Lanes l = start(xi);
             for (const auto& [j, w] : m_slot_weights[static_cast<std::size_t>(xi)])
-                if (j >= first && j < last) sum += w * part.E.col(j).array();
-            part.L.col(xi) = first_stage ? sum : Lanes(part.L.col(xi).array() + sum);
+                if (j >= first && j < last) l += w * part.E.col(j).array();
+            part.L.col(xi) = l;
         }
         return;
     }
-    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
     int xi = 0;
     for (; xi + 4 <= targets; xi += 4) {
         Lanes l0 = start(xi), l1 = start(xi + 1), l2 = start(xi + 2), l3 = start(xi + 3);
@@ -562,14 +597,18 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
         return;
     }
     float lowest_f = kInfinity;
-    for (const auto& part : m_parts) lowest_f = std::min(lowest_f, part->lowest[xi]);
+    for (const auto& part : m_parts)
+        if (part->frame == m_frame) lowest_f = std::min(lowest_f, part->lowest[xi]);
     const double lowest = lowest_f, margin = margin_of(x);
     const double slack = margin + 1e-12 * std::abs(lowest);
     const double surely_in = threshold_of(lowest - slack) - slack, out = surely_out(x, lowest);
     m_near.clear();
     for (const auto& part : m_parts)
-        for (const auto& kd : part->near[xi])
-            if (kd.second <= out) m_near.push_back(kd);
+        if (part->frame == m_frame)
+            for (const auto& kd : part->near[xi])
+                if (kd.second <= out) m_near.push_back(kd);
+    // The threads took blocks in no fixed order; the picks go out increasing.
+    if (m_parts.size() > 1) std::sort(m_near.begin(), m_near.end());
     // The exact best is always a pick, and it is in m_near (its fast distance is within a
     // margin of it, the lowest's within a margin of the lowest's exact one): alone, it is all.
     if (m_near.size() == 1 ||

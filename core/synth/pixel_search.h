@@ -101,6 +101,7 @@ public:
 private:
     struct Block;
     struct Part;
+    class BlockQueue;
     class Workers;
 
     void order_channels();
@@ -110,7 +111,7 @@ private:
     bool settle_verbatim_continuations(const std::vector<int>& sources);
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
-    void search_part(Part& part);
+    void join_frame(Part& part);
     void start_part(Part& part) const;
     void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
     bool cascade_block(Part& part, const Block& b) const;
@@ -152,8 +153,11 @@ private:
     Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
     Eigen::VectorXd m_S_max, m_A, m_margin;
     double m_error_scale = 0.0;
-    std::vector<std::unique_ptr<Part>> m_parts;
-    std::unique_ptr<Workers> m_workers;  // after the parts: its threads stop first
+    std::vector<Block> m_blocks;  // the candidates in blocks of up to 16 rows, increasing
+    std::uint32_t m_frame = 0;    // frames searched so far
+    std::vector<std::unique_ptr<Part>> m_parts;  // part 0 is the caller's
+    std::unique_ptr<BlockQueue> m_queue;
+    std::unique_ptr<Workers> m_workers;  // after the parts and the queue: its threads stop first
 
     // this frame
     const Eigen::MatrixXd* m_zout = nullptr;

@@ -27,11 +27,17 @@ struct FootPlan {
 };
 
 // Which frames of one foot are planted, and at which steps t -> t+1 the pin holds the joint
-// the skate metric watches rather than the ankle-then-toe of a normal stance.
+// the skate metric watches rather than the ankle-then-toe of a normal stance. Both have one
+// flag per frame of the motion.
 struct FootPins {
     std::vector<bool> planted;
     std::vector<bool> lowest_pin;
 };
+
+FootPins pins_from_contacts(std::vector<bool> contacts, int frames) {
+    contacts.resize(size_t(frames), false);
+    return {std::move(contacts), std::vector<bool>(size_t(frames), false)};
+}
 
 Vec3 up_vector(UpAxis up) { return up == UpAxis::Z ? Vec3(0.0, 0.0, 1.0) : Vec3(0.0, 1.0, 0.0); }
 Vec3 horizontal(const Vec3& v, const Vec3& up) { return v - glm::dot(v, up) * up; }
@@ -151,17 +157,15 @@ FootPlan plan_foot(const Motion& motion, const PoseTrack& poses, const FootJoint
     plan.active.assign(size_t(frames), 0);
     plan.pinned_joint.assign(size_t(frames), -1);
     plan.pin.assign(size_t(frames), Vec3(0.0));
-    std::vector<bool> in_contact(size_t(frames), false), lowest_pin(size_t(frames), false);
-    for (int t = 0; t < frames && t < int(pins.planted.size()); ++t) in_contact[size_t(t)] = pins.planted[size_t(t)];
-    for (int t = 0; t < frames && t < int(pins.lowest_pin.size()); ++t) lowest_pin[size_t(t)] = pins.lowest_pin[size_t(t)];
-    const std::vector<Interval> contacts = runs_of(in_contact, true);
+    const std::vector<Interval> contacts = runs_of(pins.planted, true);
     if (contacts.empty()) return plan;
     const Vec3 up = up_vector(motion.up_axis);
     const double heel_lift = params.heel_lift_m / motion.unit.metres_per_unit;
-    for (const Interval& c : contacts) plan_contact(poses, foot, c, up, heel_lift, lowest_pin, params.pin_toes, params.anchor, plan);
+    for (const Interval& c : contacts)
+        plan_contact(poses, foot, c, up, heel_lift, pins.lowest_pin, params.pin_toes, params.anchor, plan);
     plan.contacts = static_cast<int>(contacts.size());
     const int blend = blend_frame_count(params, motion.fps);
-    for (const Interval& gap : runs_of(in_contact, false)) plan_gap(gap, frames, blend, plan);
+    for (const Interval& gap : runs_of(pins.planted, false)) plan_gap(gap, frames, blend, plan);
     return plan;
 }
 
@@ -362,8 +366,8 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
     const PoseTrack poses = forward_kinematics(original);
     const FootContacts contacts = detect_contacts(original, poses, *feet, params.contacts);
     const SkatingSteps input_skating = skating_steps(original, poses, *feet, params.skate);
-    FootPins left_pins{contacts.left, std::vector<bool>(contacts.left.size(), false)};
-    FootPins right_pins{contacts.right, std::vector<bool>(contacts.right.size(), false)};
+    FootPins left_pins = pins_from_contacts(contacts.left, original.frame_count());
+    FootPins right_pins = pins_from_contacts(contacts.right, original.frame_count());
     pin_skating_steps(left_pins, input_skating.left, 0, false);
     pin_skating_steps(right_pins, input_skating.right, 0, false);
     CleanupReport report;

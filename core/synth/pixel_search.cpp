@@ -39,6 +39,14 @@ float float_above(double v) {
     return static_cast<double>(f) < v ? std::nextafter(f, kInfinity) : f;
 }
 
+// Whether some of a block's rows is at or below `bound`: a plain loop the compiler makes one
+// vector compare of (Eigen's reductions of a block column here went lane by lane).
+bool any_at_or_below(const float* rows, float bound) {
+    int below = 0;
+    for (int i = 0; i < kBlockRows; ++i) below |= rows[i] <= bound ? 1 : 0;
+    return below != 0;
+}
+
 }  // namespace
 
 // Candidates first_candidate.. (stacked rows first_row..), consecutive in one clip.
@@ -52,6 +60,8 @@ struct FastPixelSearch::Block {
 struct FastPixelSearch::Part {
     std::uint32_t frame = 0;  // the frame the findings are of (frames count from 1)
     Eigen::Matrix<float, kBlockRows, Eigen::Dynamic> E, L;  // one block: rows x channel slots, rows x targets
+    std::vector<int> searched;   // this frame's targets not settled
+    std::vector<int> alive;      // this block's targets that may still pick one of its rows
     std::vector<float> bound;    // per target: a block row whose partial sum is above is no pick
     std::vector<float> collect;  // per target: a row at or below may be a pick (goes to near)
     std::vector<float> lowest;   // per target: the lowest fast distance so far
@@ -379,7 +389,9 @@ void FastPixelSearch::join_frame(Part& part) {
 // Each target starts from the probes' upper bound of its best; a settled one keeps no row.
 void FastPixelSearch::start_part(Part& part) const {
     part.rows_kept = 0;
+    part.searched.clear();
     for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
+        if (m_settled[xi] < 0) part.searched.push_back(static_cast<int>(xi));
         part.near[xi].clear();
         part.lowest[xi] = kInfinity;
         part.lowest_candidate[xi] = -1;
@@ -406,14 +418,30 @@ void FastPixelSearch::set_bounds(Part& part, std::size_t xi, double upper, float
 // The stages on one block; false as soon as no target can pick any of its rows.
 bool FastPixelSearch::cascade_block(Part& part, const Block& b) const {
     const int stages = static_cast<int>(m_stage_end.size());
+    part.alive = part.searched;
     for (int s = 0; s < stages; ++s) {
         const int first = s == 0 ? 0 : m_stage_end[static_cast<std::size_t>(s - 1)];
         const int last = m_stage_end[static_cast<std::size_t>(s)];
         block_distances(part, b, first, last);
         block_accumulate(part, first, last, s == 0);
-        if (s + 1 < stages && block_ruled_out(part, b.length)) return false;
+        if (s == 0 && b.length < kBlockRows)  // lanes past the end stay above every bound
+            for (int xi : part.alive) part.L.col(xi).tail(kBlockRows - b.length).setConstant(kInfinity);
+        if (s + 1 < stages && !keep_alive_targets(part)) return false;
     }
     return true;
+}
+
+// Drops the targets that can pick no row of the block (every row's partial sum above the
+// target's bound): the later stages sum only for the others. False when none is left.
+bool FastPixelSearch::keep_alive_targets(Part& part) const {
+    std::size_t kept = 0;
+    for (int xi : part.alive) {
+        // No branch on the outcome: which targets stay follows the data, not a pattern.
+        part.alive[kept] = xi;
+        kept += any_at_or_below(part.L.col(xi).data(), part.bound[static_cast<std::size_t>(xi)]) ? 1 : 0;
+    }
+    part.alive.resize(kept);
+    return kept > 0;
 }
 
 // E(k, y) = S(k, y) + a - sum_i coef_i z(k - i) for one block of candidates (z points at the
@@ -454,13 +482,13 @@ void FastPixelSearch::block_distances(Part& part, const Block& b, int first, int
     }
 }
 
-// L += E(:, first..last) W^T(first..last, :) on one block: four targets per pass, so each
-// column of E is loaded once for four multiply-adds; or the neighbour sums.
+// L += E(:, first..last) W^T(first..last, :) for the block's alive targets: four per pass, so
+// each column of E is loaded once for four multiply-adds; or the neighbour sums.
 void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool first_stage) const {
-    const int targets = static_cast<int>(m_target_column.size());
     const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
+    const std::vector<int>& alive = part.alive;
     if (!m_dense) {
-        for (int xi = 0; xi < targets; ++xi) {
+        for (int xi : alive) {
             Lanes l = start(xi);
             for (const auto& [j, w] : m_slot_weights[static_cast<std::size_t>(xi)])
                 if (j >= first && j < last) l += w * part.E.col(j).array();
@@ -468,13 +496,15 @@ void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool fir
         }
         return;
     }
-    int xi = 0;
-    for (; xi + 4 <= targets; xi += 4) {
-        Lanes l0 = start(xi), l1 = start(xi + 1), l2 = start(xi + 2), l3 = start(xi + 3);
-        const float* w0 = m_wt.col(xi).data();
-        const float* w1 = m_wt.col(xi + 1).data();
-        const float* w2 = m_wt.col(xi + 2).data();
-        const float* w3 = m_wt.col(xi + 3).data();
+    const std::size_t count = alive.size();
+    std::size_t a = 0;
+    for (; a + 4 <= count; a += 4) {
+        const int x0 = alive[a], x1 = alive[a + 1], x2 = alive[a + 2], x3 = alive[a + 3];
+        Lanes l0 = start(x0), l1 = start(x1), l2 = start(x2), l3 = start(x3);
+        const float* w0 = m_wt.col(x0).data();
+        const float* w1 = m_wt.col(x1).data();
+        const float* w2 = m_wt.col(x2).data();
+        const float* w3 = m_wt.col(x3).data();
         for (int j = first; j < last; ++j) {
             const Lanes e = part.E.col(j).array();
             l0 += e * w0[j];
@@ -482,12 +512,13 @@ void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool fir
             l2 += e * w2[j];
             l3 += e * w3[j];
         }
-        part.L.col(xi) = l0;
-        part.L.col(xi + 1) = l1;
-        part.L.col(xi + 2) = l2;
-        part.L.col(xi + 3) = l3;
+        part.L.col(x0) = l0;
+        part.L.col(x1) = l1;
+        part.L.col(x2) = l2;
+        part.L.col(x3) = l3;
     }
-    for (; xi < targets; ++xi) {
+    for (; a < count; ++a) {
+        const int xi = alive[a];
         Lanes l = start(xi);
         const float* w = m_wt.col(xi).data();
         for (int j = first; j < last; ++j) l += part.E.col(j).array() * w[j];
@@ -495,25 +526,17 @@ void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool fir
     }
 }
 
-// True when no row of the block is at or below some target's bound (L - bound > 0 for every
-// target: float subtraction keeps the sign). Lanes past a short block's end do not count.
-bool FastPixelSearch::block_ruled_out(const Part& part, int length) const {
-    Lanes slack = Lanes::Constant(kInfinity);
-    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi)
-        slack = slack.min(part.L.col(static_cast<Eigen::Index>(xi)).array() - part.bound[xi]);
-    return (slack.head(length) > 0.0f).all();
-}
-
-// Per target: the block's allowed rows into the lowest so far and the near list; a new
-// lowest tightens the target's bounds for the blocks after.
+// Per target alive to the end (the others can pick no row of the block): the block's allowed
+// rows into the lowest so far and the near list; a new lowest tightens the target's bounds
+// for the blocks after.
 void FastPixelSearch::collect_block(Part& part, const Block& b) const {
-    for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
-        if (m_settled[xi] >= 0) continue;
+    for (const int target : part.alive) {
+        const auto xi = static_cast<std::size_t>(target);
         const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(m_target_column[xi])];
         const auto d = part.L.col(static_cast<Eigen::Index>(xi)).array();
         const bool whole = b.length == kBlockRows && (ex_end <= b.first_candidate ||
                                                       ex_begin >= b.first_candidate + b.length || ex_begin >= ex_end);
-        if (whole && d.minCoeff() > part.collect[xi]) continue;  // the common case: nothing near
+        if (whole && !any_at_or_below(d.data(), part.collect[xi])) continue;  // the common case: nothing near
         const float before = part.lowest[xi];
         for (int i = 0; i < b.length; ++i) {
             const int k = b.first_candidate + i;

@@ -117,7 +117,7 @@ private:
     bool cascade_block(Part& part, const Block& b) const;
     void block_distances(Part& part, const Block& b, int first, int last) const;
     void block_accumulate(Part& part, int first, int last, bool first_stage) const;
-    bool block_ruled_out(const Part& part, int length) const;
+    bool keep_alive_targets(Part& part) const;
     void collect_block(Part& part, const Block& b) const;
     void probe_upper_bounds(const std::vector<int>& sources);
     void merge(int x, std::vector<int>& picks);

@@ -28,9 +28,11 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 using Lanes = Eigen::Array<float, kBlockRows, 1>;
 
 // The cascade's stage ends as shares of the channels (by weight order). A block leaves at the
-// first stage where no target can pick its rows, and a check costs one pass over the targets,
-// against the stage's channels x targets multiply-adds: ten even stages did 85 M block
-// operations on CMU 07_05 (1200 frames), three ({0.32, 0.53, 0.64}) 107 M, seventeen 88 M.
+// first stage where no target can pick its rows, a target at the first where it can pick none,
+// and a check costs one pass over the targets against the stage's channels x targets
+// multiply-adds. On CMU 07_05 (1200 frames) of 25 blocks a frame 15 pass the first stage, 2
+// reach the last, and the 74 targets a block starts with are 33 after the first; three stages
+// ({0.32, 0.53, 0.64}) did a quarter more work, seventeen about as much.
 constexpr double kStageShares[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 
 // The smallest float >= v: a float comparison against it implies the double one against v.

@@ -261,11 +261,18 @@ void FastPixelSearch::make_weights() {
             if (end > 0 && end < varying && (m_stage_end.empty() || end > m_stage_end.back())) m_stage_end.push_back(end);
         }
     m_stage_end.push_back(varying);
-    // |L_fast - L| <= scale * sum_y w_xy (A_y + S_y(k)): E's float sums have n + 3 terms of
-    // magnitude at most 2 (A + S) each, L adds `terms` of them, every input is rounded to
-    // float once; a factor of 4 on top, and the double sums' own error.
+    // |L_fast - D| <= scale * sum_y w_xy (A_y + S_y(k)), u the float unit, to first order:
+    //  - E: rounding S, A and the coefficients to float costs u S + u A + 2u (A + S), since
+    //    sum_i |2 g_i o_i z_i| <= A + S; the float sum passes each term through at most n + 3
+    //    roundings (a product, the additions), 2 (n + 3) u (A + S) as its terms add to at most
+    //    2 (A + S). In all (2n + 9) u (A + S).
+    //  - L: each E's error times w (rounded to float: u w E <= 2u w (A + S)), and the sum of
+    //    `terms` products passes each through at most terms + 1 roundings of a value at most
+    //    2 (A + S): (2n + 11 + 2 terms + 2) u sum_y w_xy (A_y + S_y).
+    // A quarter on top covers the second-order terms many times over; the double sums' own
+    // error is far below kDoubleErrorScale.
     const int terms = nonzeros > 0 ? (m_dense ? varying : static_cast<int>(most)) : 0;
-    m_error_scale = 4.0 * (2.0 * m_n + 2.0 * terms + 20.0) * kFloatUnit + kDoubleErrorScale;
+    m_error_scale = 1.25 * (2.0 * m_n + 2.0 * terms + 13.0) * kFloatUnit + kDoubleErrorScale;
 }
 
 // Threads: setup.threads (0: the hardware's), at most one per 128 candidates (fewer rows do

@@ -129,8 +129,8 @@ private:
         const double slack = margin_of(x) + 1e-12 * std::abs(lowest);
         return threshold_of(lowest + slack) + slack;
     }
-    // |fast - exact| <= this for channel x this frame (doubled for safety).
-    double margin_of(int x) const { return 2.0 * m_margin(x) + 1e-300; }
+    // |fast - exact| <= this for channel x this frame (make_weights derives the bound).
+    double margin_of(int x) const { return m_margin(x) + 1e-300; }
 
     SearchSetup m_s;
     int m_n = 0, m_columns = 0, m_candidates = 0;

@@ -32,7 +32,7 @@ Error flag_error(const std::string& message) { return make_error("motex", messag
 }  // namespace
 
 std::string usage_text() {
-    return "usage: motex [FILE]\n"
+    return "usage: motex [--skeletons K] [FILE]\n"
            "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
            "       motex --benchmark N [--size WxH] [--msaa N] [--skeletons K] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
@@ -40,7 +40,7 @@ std::string usage_text() {
            "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
            "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
            "--plots (headless modes) also draws the docked plots window.\n"
-           "--skeletons K (headless modes) draws the clip K times side by side (1 to 64), to time frames.\n";
+           "--skeletons K draws the clip K times side by side (1 to 64), to load and time frames.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {

@@ -1,6 +1,6 @@
 #pragma once
 // The app's command line:
-//   motex [FILE]                                        interactive window
+//   motex [--skeletons K] [FILE]                        interactive window
 //   motex --screenshot OUT.png [--frame N] [--size WxH] [--panel NAME [--export-plot PLOT.png]] [FILE]
 //                                                       one frame to a PNG, then exit; --panel draws
 //                                                       one panel alone (app/panel_id.h), --export-plot
@@ -36,7 +36,7 @@ struct AppOptions {
     std::optional<PanelId> panel;           // --panel: headless modes draw only this panel
     std::optional<std::string> export_plot; // --export-plot: the panel's plot to a PNG (with --screenshot)
     bool plots = false;                     // --plots: headless modes also draw the docked plots window
-    int skeletons = 1;                      // --skeletons K: headless modes draw the clip K times (1 to 64)
+    int skeletons = 1;                      // --skeletons K: the 3D view draws the clip K times (1 to 64), every mode
     double autosave_interval = 3.0;         // seconds between autosaves while editing
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }

@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <vector>
 
 #include "app/headless_stage.h"
 #include "core/io/png.h"
@@ -25,28 +28,44 @@ int fail(const Error& error) {
     return 1;
 }
 
-// Steps one frame per render (not wall time) so every run draws the same poses.
+// The p-th quantile (0..1) of `values` (sorted in place; nearest rank).
+double quantile(std::vector<double>& values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    const size_t rank = size_t(std::ceil(p * double(values.size())));
+    return values[std::clamp(rank, size_t(1), values.size()) - 1];
+}
+
+// Steps one frame per render (not wall time) so every run draws the same poses. Each frame
+// is finished and resolved (what a swap does with the window's multisampled framebuffer)
+// before its wall time is taken.
 int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) {
     App& app = *stage.app;
     for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     render::wait_for_gpu();
+    std::vector<double> frame_ms;
+    frame_ms.reserve(size_t(frames));
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu_start = std::clock();
     for (int i = 0; i < frames; ++i) {
+        const auto frame_start = std::chrono::steady_clock::now();
         app.playback().seek((app.playback().frame() + 1) % std::max(app.playback().frame_count(), 1));
         render_frame(stage, 0.0);
+        stage.target->resolve();
         render::wait_for_gpu();
+        frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count());
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // CPU time over all threads (llvmpipe rasterizes on its own): a figure that a busy machine
-    // does not inflate the way wall time is.
+    // CPU time over all threads (llvmpipe rasterizes on its own): with the wall time it shows
+    // how much of a frame ran in parallel, and a busy machine inflates it less.
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
-    std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui, %d skeleton%s) on %s: %.2f ms per frame (%.1f fps), "
-                "%.2f ms CPU per frame\n",
+    const double p95 = quantile(frame_ms, 0.95);
+    std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui, %d skeleton%s) on %s: wall %.2f ms per frame (%.1f fps), "
+                "p95 %.2f ms; %.2f ms CPU per frame\n",
                 frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
-                render::gl_context_summary().c_str(),
-                1000.0 * seconds / frames, frames / seconds, 1000.0 * cpu_seconds / frames);
+                render::gl_context_summary().c_str(), 1000.0 * seconds / frames, frames / seconds, p95,
+                1000.0 * cpu_seconds / frames);
     return 0;
 }
 

@@ -96,6 +96,7 @@ int run_interactive(const AppOptions& options) {
     }
     App app(std::move(*renderer));
     app.allow_live_preview(true);
+    app.set_skeleton_copies(options.skeletons);
     app.use_settings(std::move(settings), settings_path);
     app.show_panels_as_remembered();
     // A bad settings file is reported and otherwise ignored: the defaults replace it at exit.

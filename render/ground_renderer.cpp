@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
+#include <limits>
 
 namespace motex::render {
 
@@ -21,59 +21,49 @@ Result<GroundRenderer> GroundRenderer::create() {
     renderer.m_backdrop = std::move(*backdrop);
     renderer.m_ground = std::move(*ground);
     renderer.m_shadow = std::move(*shadow);
-    glGenVertexArrays(1, &renderer.m_empty_vertex_array);
+    renderer.m_empty_vertex_array = make_vertex_array();
 
     const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
-    glGenVertexArrays(1, &renderer.m_quad_vertex_array);
-    glBindVertexArray(renderer.m_quad_vertex_array);
-    glGenBuffers(1, &renderer.m_quad_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer);
+    renderer.m_quad_vertex_array = make_vertex_array();
+    glBindVertexArray(renderer.m_quad_vertex_array.get());
+    renderer.m_quad_buffer = make_buffer();
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer.get());
     glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
 
     // The shadow quads share the corners and take one blob per instance.
-    glGenVertexArrays(1, &renderer.m_shadow_vertex_array);
-    glBindVertexArray(renderer.m_shadow_vertex_array);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer);
+    renderer.m_shadow_vertex_array = make_vertex_array();
+    glBindVertexArray(renderer.m_shadow_vertex_array.get());
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer.get());
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
-    glGenBuffers(1, &renderer.m_blob_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_blob_buffer);
+    renderer.m_blob_buffer = make_buffer();
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_blob_buffer.get());
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(ShadowBlob), nullptr);
     glVertexAttribDivisor(1, 1);
     glBindVertexArray(0);
+
+    // 16-bit float so a hundred faint blobs multiplied together do not band.
+    renderer.m_shadow_texture = make_texture();
+    glBindTexture(GL_TEXTURE_2D, renderer.m_shadow_texture.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R16F, kShadowTextureSide, kShadowTextureSide, 0, GL_RED, GL_FLOAT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    GLint previous_framebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
+    renderer.m_shadow_framebuffer = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, renderer.m_shadow_framebuffer.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, renderer.m_shadow_texture.get(), 0);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_framebuffer));
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        return make_error("", "expected a float (R16F) render target for the ground shadows; the driver refused it");
     return renderer;
-}
-
-GroundRenderer::~GroundRenderer() { release(); }
-
-GroundRenderer::GroundRenderer(GroundRenderer&& other) noexcept { *this = std::move(other); }
-
-GroundRenderer& GroundRenderer::operator=(GroundRenderer&& other) noexcept {
-    if (this != &other) {
-        release();
-        m_backdrop = std::move(other.m_backdrop);
-        m_ground = std::move(other.m_ground);
-        m_shadow = std::move(other.m_shadow);
-        m_empty_vertex_array = std::exchange(other.m_empty_vertex_array, 0);
-        m_quad_vertex_array = std::exchange(other.m_quad_vertex_array, 0);
-        m_quad_buffer = std::exchange(other.m_quad_buffer, 0);
-        m_shadow_vertex_array = std::exchange(other.m_shadow_vertex_array, 0);
-        m_blob_buffer = std::exchange(other.m_blob_buffer, 0);
-    }
-    return *this;
-}
-
-void GroundRenderer::release() {
-    if (m_empty_vertex_array == 0) return;
-    glDeleteVertexArrays(1, &m_empty_vertex_array);
-    const GLuint vertex_arrays[] = {m_quad_vertex_array, m_shadow_vertex_array};
-    glDeleteVertexArrays(2, vertex_arrays);
-    const GLuint buffers[] = {m_quad_buffer, m_blob_buffer};
-    glDeleteBuffers(2, buffers);
-    m_empty_vertex_array = 0;
 }
 
 void GroundRenderer::draw_backdrop(const StageStyle& style) {
@@ -83,7 +73,7 @@ void GroundRenderer::draw_backdrop(const StageStyle& style) {
     m_backdrop.use();
     m_backdrop.set("u_top_color", style.backdrop_top);
     m_backdrop.set("u_bottom_color", style.backdrop_bottom);
-    glBindVertexArray(m_empty_vertex_array);
+    glBindVertexArray(m_empty_vertex_array.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
     glDepthMask(GL_TRUE);
@@ -106,9 +96,14 @@ void GroundRenderer::draw_ground(const CameraMatrices& camera, const glm::vec3& 
     m_ground.set("u_ground_color", style.ground);
     m_ground.set("u_minor_color", style.minor_line);
     m_ground.set("u_major_color", style.major_line);
-    glBindVertexArray(m_quad_vertex_array);
+    m_ground.set("u_shadow_rect", m_shadow_rect);
+    m_ground.set("u_shadow", 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m_shadow_texture.get());
+    glBindVertexArray(m_quad_vertex_array.get());
     glDrawArrays(GL_TRIANGLES, 0, 6);
     glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glDisable(GL_BLEND);
 }
 
@@ -116,24 +111,58 @@ void GroundRenderer::draw_ground(const CameraMatrices& camera, const glm::vec3& 
 
 namespace motex::render {
 
-void GroundRenderer::draw_shadows(const CameraMatrices& camera, std::span<const ShadowBlob> blobs, const StageStyle& style) {
-    if (blobs.empty()) return;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);  // blobs overlap each other; none may hide another
+namespace {
+
+// Where the blobs' squares (shaders/shadow.vert: kReach radii from the centre) fall on the
+// ground: corner x, z and size x, z in metres, zero size when there is nothing to shade.
+glm::vec4 shadow_bounds(std::span<const ShadowBlob> blobs) {
+    constexpr float kReach = 2.2f;
+    glm::vec2 low(std::numeric_limits<float>::max()), high(std::numeric_limits<float>::lowest());
+    for (const ShadowBlob& b : blobs) {
+        const float reach = kReach * b.z;
+        low = glm::min(low, glm::vec2(b.x - reach, b.y - reach));
+        high = glm::max(high, glm::vec2(b.x + reach, b.y + reach));
+    }
+    if (blobs.empty() || !(high.x > low.x) || !(high.y > low.y)) return glm::vec4(0.0f);
+    return {low, high - low};
+}
+
+// World (x, 0, z) inside `rect` onto the texture's clip square [-1, 1]^2.
+glm::mat4 ground_to_texture(const glm::vec4& rect) {
+    glm::mat4 m(0.0f);
+    m[0][0] = 2.0f / rect.z;  // x -> clip x
+    m[2][1] = 2.0f / rect.w;  // z -> clip y
+    m[3] = glm::vec4(-1.0f - 2.0f * rect.x / rect.z, -1.0f - 2.0f * rect.y / rect.w, 0.0f, 1.0f);
+    return m;
+}
+
+}  // namespace
+
+void GroundRenderer::update_shadows(std::span<const ShadowBlob> blobs, const StageStyle& style) {
+    m_shadow_rect = shadow_bounds(blobs);
+    if (m_shadow_rect.z <= 0.0f) return;
+    GLint previous_framebuffer = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_shadow_framebuffer.get());
+    glViewport(0, 0, kShadowTextureSide, kShadowTextureSide);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // Each blob keeps (1 - its alpha) of what is there: the blend the blobs had on screen.
     glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
     m_shadow.use();
-    m_shadow.set("u_view_projection", camera.view_projection);
+    m_shadow.set("u_view_projection", ground_to_texture(m_shadow_rect));
     m_shadow.set("u_darkness", style.shadow_darkness);
-    glBindVertexArray(m_shadow_vertex_array);
-    glBindBuffer(GL_ARRAY_BUFFER, m_blob_buffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(blobs.size_bytes()), blobs.data(), GL_STREAM_DRAW);
+    glBindVertexArray(m_shadow_vertex_array.get());
+    upload_array_buffer(m_blob_buffer, m_blob_capacity, blobs.data(), blobs.size_bytes());
     glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(blobs.size()));
     glBindVertexArray(0);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous_framebuffer));
 }
 
 }  // namespace motex::render

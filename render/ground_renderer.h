@@ -1,11 +1,15 @@
 #pragma once
 // The stage under the character: a vertical-gradient backdrop, and the y = 0 ground with
-// a grid in metres (1 m lines, 10 cm subdivisions), world axes, and soft shadow blobs.
+// a grid in metres (1 m lines, 10 cm subdivisions), world axes, and soft shadow blobs. The
+// blobs are drawn into a small ground-aligned texture first, which the ground then samples:
+// under a CPU rasterizer a few hundred overlapping blended quads per frame at full screen
+// resolution and 4x MSAA were the most expensive pass of the view.
 #include <span>
 
 #include <glm/glm.hpp>
 
 #include "core/error.h"
+#include "render/gl_handle.h"
 #include "render/orbit_camera.h"
 #include "render/shader_program.h"
 
@@ -28,34 +32,37 @@ using ShadowBlob = glm::vec4;
 class GroundRenderer {
 public:
     // Needs a current GL context; fails with the shader log.
+    // Move-only (it owns its GL objects).
     static Result<GroundRenderer> create();
-    ~GroundRenderer();
-    GroundRenderer(GroundRenderer&& other) noexcept;
-    GroundRenderer& operator=(GroundRenderer&& other) noexcept;
-    GroundRenderer(const GroundRenderer&) = delete;
-    GroundRenderer& operator=(const GroundRenderer&) = delete;
 
     // Fills the viewport with the backdrop; no depth write.
     void draw_backdrop(const StageStyle& style);
-    // Draws the ground around `center` (x/z of the camera target), blended over the backdrop,
-    // writing depth.
+    // Renders the blobs into the shadow texture (kShadowTextureSide texels a side over their
+    // bounds; overlapping blobs multiply, so the shadow deepens where joints gather without
+    // going black). Call before the view's own drawing: it sets its own viewport, turns the
+    // scissor test off, and binds the draw framebuffer that was bound back.
+    void update_shadows(std::span<const ShadowBlob> blobs, const StageStyle& style);
+    // Draws the ground around `center` (x/z of the camera target), darkened by the shadows of
+    // the last update_shadows, blended over the backdrop, writing depth.
     void draw_ground(const CameraMatrices& camera, const glm::vec3& center, const StageStyle& style);
-    // Darkens the ground under each blob (one small instanced quad per blob, so the cost
-    // follows the shadow's area, not the screen's). Call after draw_ground.
-    void draw_shadows(const CameraMatrices& camera, std::span<const ShadowBlob> blobs, const StageStyle& style);
+
+    static constexpr int kShadowTextureSide = 256;
 
 private:
     GroundRenderer() = default;
-    void release();
 
     ShaderProgram m_backdrop;
     ShaderProgram m_ground;
     ShaderProgram m_shadow;
-    unsigned int m_empty_vertex_array = 0;  // core profile needs a VAO even for gl_VertexID draws
-    unsigned int m_quad_vertex_array = 0;
-    unsigned int m_quad_buffer = 0;
-    unsigned int m_shadow_vertex_array = 0;
-    unsigned int m_blob_buffer = 0;
+    GlVertexArray m_empty_vertex_array;  // core profile needs a VAO even for gl_VertexID draws
+    GlVertexArray m_quad_vertex_array;
+    GlBuffer m_quad_buffer;
+    GlVertexArray m_shadow_vertex_array;
+    GlBuffer m_blob_buffer;
+    size_t m_blob_capacity = 0;  // bytes of the blob buffer
+    GlTexture m_shadow_texture;  // R16F, 1 = unshadowed
+    GlFramebuffer m_shadow_framebuffer;
+    glm::vec4 m_shadow_rect{0.0f, 0.0f, 0.0f, 0.0f};  // world x, z of its corner; size x, z (0: no shadow)
 };
 
 }  // namespace motex::render

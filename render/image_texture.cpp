@@ -4,26 +4,8 @@
 #include <GL/glext.h>
 
 #include <string>
-#include <utility>
 
 namespace motex::render {
-
-ImageTexture::~ImageTexture() { clear(); }
-
-ImageTexture::ImageTexture(ImageTexture&& other) noexcept
-    : m_texture(std::exchange(other.m_texture, 0u)),
-      m_width(std::exchange(other.m_width, 0)),
-      m_height(std::exchange(other.m_height, 0)) {}
-
-ImageTexture& ImageTexture::operator=(ImageTexture&& other) noexcept {
-    if (this != &other) {
-        clear();
-        m_texture = std::exchange(other.m_texture, 0u);
-        m_width = std::exchange(other.m_width, 0);
-        m_height = std::exchange(other.m_height, 0);
-    }
-    return *this;
-}
 
 int ImageTexture::max_side() {
     GLint side = 0;
@@ -38,10 +20,10 @@ Status ImageTexture::upload(const std::vector<std::uint8_t>& rgba, int width, in
     if (width > side || height > side)
         return make_error("", "expected a plot of at most " + std::to_string(side) + " pixels a side, got " +
                                   std::to_string(width) + "x" + std::to_string(height));
-    if (m_texture == 0) glGenTextures(1, &m_texture);
+    if (!m_texture) m_texture = make_texture();
     GLint previous = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
-    glBindTexture(GL_TEXTURE_2D, m_texture);
+    glBindTexture(GL_TEXTURE_2D, m_texture.get());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -58,8 +40,7 @@ Status ImageTexture::upload(const std::vector<std::uint8_t>& rgba, int width, in
 }
 
 void ImageTexture::clear() {
-    if (m_texture != 0) glDeleteTextures(1, &m_texture);
-    m_texture = 0;
+    m_texture.reset();
     m_width = m_height = 0;
 }
 

@@ -6,17 +6,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "render/gl_handle.h"
 
 namespace motex::render {
 
 class ImageTexture {
 public:
-    ImageTexture() = default;
-    ~ImageTexture();
-    ImageTexture(ImageTexture&& other) noexcept;
-    ImageTexture& operator=(ImageTexture&& other) noexcept;
-    ImageTexture(const ImageTexture&) = delete;
-    ImageTexture& operator=(const ImageTexture&) = delete;
+    ImageTexture() = default;  // move-only (it owns a GlTexture)
 
     // Replaces the contents with width x height RGBA8 pixels (top row first; the texture's
     // first row is the top). Fails, keeping the old contents, when the sizes disagree or a
@@ -25,15 +21,15 @@ public:
     // Frees the texture (valid() becomes false).
     void clear();
 
-    bool valid() const { return m_texture != 0; }
-    unsigned int id() const { return m_texture; }
+    bool valid() const { return bool(m_texture); }
+    unsigned int id() const { return m_texture.get(); }
     int width() const { return m_width; }
     int height() const { return m_height; }
     // The driver's largest texture side (needs a current context).
     static int max_side();
 
 private:
-    unsigned int m_texture = 0;
+    GlTexture m_texture;
     int m_width = 0;
     int m_height = 0;
 };

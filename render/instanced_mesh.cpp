@@ -3,9 +3,10 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <utility>
+#include <vector>
 
 namespace motex::render {
 
@@ -25,8 +26,9 @@ void add_grid_indices(MeshGeometry& g, int rings, int segments, unsigned int fir
 
 // Bone radius along its length t in [0, 1]: a quick swell from the parent's joint sphere to
 // the thickest point, then a long straight taper to the child.
+constexpr float kShoulder = 0.14f;  // where the swell ends and the straight taper starts
+
 float bone_profile(float t) {
-    constexpr float kShoulder = 0.14f;
     if (t < kShoulder) return 0.55f + 0.45f * std::sin(t / kShoulder * kTau * 0.25f);
     return 1.0f - 0.62f * (t - kShoulder) / (1.0f - kShoulder);
 }
@@ -63,13 +65,15 @@ MeshGeometry make_sphere(int rings, int segments) {
     return g;
 }
 
-MeshGeometry make_bone(int rings, int segments) {
+MeshGeometry make_bone(int shoulder_rings, int segments) {
+    // Rings evenly over the swell, then one at the child's end: the taper is straight.
+    std::vector<float> ring_t;
+    for (int r = 0; r <= shoulder_rings; ++r) ring_t.push_back(kShoulder * float(r) / float(shoulder_rings));
+    ring_t.push_back(1.0f);
     MeshGeometry g;
-    for (int r = 0; r <= rings; ++r) {
-        const float t = float(r) / float(rings);
-        const float dt = 1e-3f;
-        const float slope = (bone_profile(std::min(t + dt, 1.0f)) - bone_profile(std::max(t - dt, 0.0f))) /
-                            (std::min(t + dt, 1.0f) - std::max(t - dt, 0.0f));
+    for (const float t : ring_t) {
+        const float dt = 1e-3f, t0 = std::max(t - dt, 0.0f), t1 = std::min(t + dt, 1.0f);
+        const float slope = (bone_profile(t1) - bone_profile(t0)) / (t1 - t0);
         const float radius = bone_profile(t);
         for (int s = 0; s <= segments; ++s) {
             const float phi = kTau * float(s) / float(segments);
@@ -79,6 +83,7 @@ MeshGeometry make_bone(int rings, int segments) {
         }
     }
     // Counter-clockwise seen from outside: here rings go up (+Y) where the sphere's go down.
+    const int rings = int(ring_t.size()) - 1;
     const unsigned int stride = unsigned(segments + 1);
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {
@@ -90,25 +95,25 @@ MeshGeometry make_bone(int rings, int segments) {
     return g;
 }
 
-InstancedMesh::InstancedMesh(const MeshGeometry& geometry) : m_index_count(int(geometry.indices.size())) {
-    glGenVertexArrays(1, &m_vertex_array);
-    glBindVertexArray(m_vertex_array);
-
-    glGenBuffers(1, &m_vertex_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, m_vertex_buffer);
+InstancedMesh::InstancedMesh(const MeshGeometry& geometry)
+    : m_vertex_array(make_vertex_array()),
+      m_vertex_buffer(make_buffer()),
+      m_index_buffer(make_buffer()),
+      m_instance_buffer(make_buffer()),
+      m_index_count(int(geometry.indices.size())) {
+    glBindVertexArray(m_vertex_array.get());
+    glBindBuffer(GL_ARRAY_BUFFER, m_vertex_buffer.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(geometry.vertices.size() * sizeof(MeshVertex)), geometry.vertices.data(), GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, position)));
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
 
-    glGenBuffers(1, &m_index_buffer);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_index_buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_index_buffer.get());
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(geometry.indices.size() * sizeof(unsigned int)), geometry.indices.data(), GL_STATIC_DRAW);
 
     // Per-instance attributes: the model matrix as four columns (locations 2-5), colour at 6.
-    glGenBuffers(1, &m_instance_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, m_instance_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, m_instance_buffer.get());
     for (int column = 0; column < 4; ++column) {
         const GLuint location = GLuint(2 + column);
         glEnableVertexAttribArray(location);
@@ -119,40 +124,13 @@ InstancedMesh::InstancedMesh(const MeshGeometry& geometry) : m_index_count(int(g
     glEnableVertexAttribArray(6);
     glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(MeshInstance), reinterpret_cast<void*>(offsetof(MeshInstance, color)));
     glVertexAttribDivisor(6, 1);
-
     glBindVertexArray(0);
 }
 
-InstancedMesh::~InstancedMesh() { release(); }
-
-InstancedMesh::InstancedMesh(InstancedMesh&& other) noexcept { *this = std::move(other); }
-
-InstancedMesh& InstancedMesh::operator=(InstancedMesh&& other) noexcept {
-    if (this != &other) {
-        release();
-        m_vertex_array = std::exchange(other.m_vertex_array, 0);
-        m_vertex_buffer = std::exchange(other.m_vertex_buffer, 0);
-        m_index_buffer = std::exchange(other.m_index_buffer, 0);
-        m_instance_buffer = std::exchange(other.m_instance_buffer, 0);
-        m_index_count = std::exchange(other.m_index_count, 0);
-    }
-    return *this;
-}
-
-void InstancedMesh::release() {
-    if (m_vertex_array == 0) return;
-    const GLuint buffers[] = {m_vertex_buffer, m_index_buffer, m_instance_buffer};
-    glDeleteBuffers(3, buffers);
-    glDeleteVertexArrays(1, &m_vertex_array);
-    m_vertex_array = 0;
-}
-
-void InstancedMesh::draw(std::span<const MeshInstance> instances) const {
-    if (instances.empty() || m_vertex_array == 0) return;
-    glBindVertexArray(m_vertex_array);
-    glBindBuffer(GL_ARRAY_BUFFER, m_instance_buffer);
-    // Orphan and refill: the instances change every frame.
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(instances.size_bytes()), instances.data(), GL_STREAM_DRAW);
+void InstancedMesh::draw(std::span<const MeshInstance> instances) {
+    if (instances.empty() || !m_vertex_array) return;
+    glBindVertexArray(m_vertex_array.get());
+    upload_array_buffer(m_instance_buffer, m_instance_capacity, instances.data(), instances.size_bytes());
     glDrawElementsInstanced(GL_TRIANGLES, m_index_count, GL_UNSIGNED_INT, nullptr, GLsizei(instances.size()));
     glBindVertexArray(0);
 }

@@ -4,7 +4,6 @@
 #include <GL/glext.h>
 
 #include <cstddef>
-#include <utility>
 
 namespace motex::render {
 
@@ -65,10 +64,10 @@ Result<OverlayRenderer> OverlayRenderer::create() {
     renderer.m_ribbon = std::move(*ribbon);
     renderer.m_ground = std::move(*ground);
 
-    glGenVertexArrays(1, &renderer.m_ribbon_vertex_array);
-    glBindVertexArray(renderer.m_ribbon_vertex_array);
-    glGenBuffers(1, &renderer.m_ribbon_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_ribbon_buffer);
+    renderer.m_ribbon_vertex_array = make_vertex_array();
+    glBindVertexArray(renderer.m_ribbon_vertex_array.get());
+    renderer.m_ribbon_buffer = make_buffer();
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_ribbon_buffer.get());
     const GLsizei stride = kFloatsPerVertex * sizeof(float);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
@@ -76,16 +75,16 @@ Result<OverlayRenderer> OverlayRenderer::create() {
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
 
     const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
-    glGenVertexArrays(1, &renderer.m_ground_vertex_array);
-    glBindVertexArray(renderer.m_ground_vertex_array);
-    glGenBuffers(1, &renderer.m_quad_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer);
+    renderer.m_ground_vertex_array = make_vertex_array();
+    glBindVertexArray(renderer.m_ground_vertex_array.get());
+    renderer.m_quad_buffer = make_buffer();
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_quad_buffer.get());
     glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
     // One GroundMark per instance: place (centre, axis), size (lengths, outline, shape), colour.
-    glGenBuffers(1, &renderer.m_mark_buffer);
-    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_mark_buffer);
+    renderer.m_mark_buffer = make_buffer();
+    glBindBuffer(GL_ARRAY_BUFFER, renderer.m_mark_buffer.get());
     const size_t offsets[] = {offsetof(GroundMark, center), offsetof(GroundMark, half_length), offsetof(GroundMark, color)};
     for (GLuint i = 0; i < 3; ++i) {
         glEnableVertexAttribArray(1 + i);
@@ -94,34 +93,6 @@ Result<OverlayRenderer> OverlayRenderer::create() {
     }
     glBindVertexArray(0);
     return renderer;
-}
-
-OverlayRenderer::~OverlayRenderer() { release(); }
-
-OverlayRenderer::OverlayRenderer(OverlayRenderer&& other) noexcept { *this = std::move(other); }
-
-OverlayRenderer& OverlayRenderer::operator=(OverlayRenderer&& other) noexcept {
-    if (this != &other) {
-        release();
-        m_ribbon = std::move(other.m_ribbon);
-        m_ground = std::move(other.m_ground);
-        m_ribbon_vertex_array = std::exchange(other.m_ribbon_vertex_array, 0);
-        m_ribbon_buffer = std::exchange(other.m_ribbon_buffer, 0);
-        m_ground_vertex_array = std::exchange(other.m_ground_vertex_array, 0);
-        m_quad_buffer = std::exchange(other.m_quad_buffer, 0);
-        m_mark_buffer = std::exchange(other.m_mark_buffer, 0);
-        m_vertices = std::move(other.m_vertices);
-    }
-    return *this;
-}
-
-void OverlayRenderer::release() {
-    if (m_ribbon_vertex_array == 0) return;
-    const GLuint vertex_arrays[] = {m_ribbon_vertex_array, m_ground_vertex_array};
-    glDeleteVertexArrays(2, vertex_arrays);
-    const GLuint buffers[] = {m_ribbon_buffer, m_quad_buffer, m_mark_buffer};
-    glDeleteBuffers(3, buffers);
-    m_ribbon_vertex_array = 0;
 }
 
 void OverlayRenderer::draw_ground_marks(const CameraMatrices& camera, const OverlayScene& scene) {
@@ -133,10 +104,8 @@ void OverlayRenderer::draw_ground_marks(const CameraMatrices& camera, const Over
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     m_ground.use();
     m_ground.set("u_view_projection", camera.view_projection);
-    glBindVertexArray(m_ground_vertex_array);
-    glBindBuffer(GL_ARRAY_BUFFER, m_mark_buffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(scene.ground_marks.size() * sizeof(GroundMark)), scene.ground_marks.data(),
-                 GL_STREAM_DRAW);
+    glBindVertexArray(m_ground_vertex_array.get());
+    upload_array_buffer(m_mark_buffer, m_mark_capacity, scene.ground_marks.data(), scene.ground_marks.size() * sizeof(GroundMark));
     glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(scene.ground_marks.size()));
     glBindVertexArray(0);
     glDisable(GL_BLEND);
@@ -155,9 +124,8 @@ void OverlayRenderer::draw_ribbons(const CameraMatrices& camera, const OverlaySc
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     m_ribbon.use();
     m_ribbon.set("u_view_projection", camera.view_projection);
-    glBindVertexArray(m_ribbon_vertex_array);
-    glBindBuffer(GL_ARRAY_BUFFER, m_ribbon_buffer);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m_vertices.size() * sizeof(float)), m_vertices.data(), GL_STREAM_DRAW);
+    glBindVertexArray(m_ribbon_vertex_array.get());
+    upload_array_buffer(m_ribbon_buffer, m_ribbon_capacity, m_vertices.data(), m_vertices.size() * sizeof(float));
     glDrawArrays(GL_TRIANGLES, 0, GLsizei(m_vertices.size() / kFloatsPerVertex));
     glBindVertexArray(0);
     glDisable(GL_BLEND);

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "core/error.h"
+#include "render/gl_handle.h"
 #include "render/orbit_camera.h"
 #include "render/shader_program.h"
 
@@ -64,15 +65,11 @@ struct OverlayScene {
 class OverlayRenderer {
 public:
     // Builds the shaders and buffers; needs a current GL context. Fails with the shader log.
+    // Move-only (it owns its GL objects).
     static Result<OverlayRenderer> create();
-    ~OverlayRenderer();
-    OverlayRenderer(OverlayRenderer&& other) noexcept;
-    OverlayRenderer& operator=(OverlayRenderer&& other) noexcept;
-    OverlayRenderer(const OverlayRenderer&) = delete;
-    OverlayRenderer& operator=(const OverlayRenderer&) = delete;
 
     // The ground marks, blended over the ground and its shadows (depth tested, no depth
-    // write). Call after GroundRenderer::draw_shadows, before the characters.
+    // write). Call after GroundRenderer::draw_ground, before the characters.
     void draw_ground_marks(const CameraMatrices& camera, const OverlayScene& scene);
     // The ribbons, facing the camera, blended and depth tested against the characters (no
     // depth write). Call after the characters. Strips of fewer than two points are skipped.
@@ -80,15 +77,16 @@ public:
 
 private:
     OverlayRenderer() = default;
-    void release();
 
     ShaderProgram m_ribbon;
     ShaderProgram m_ground;
-    unsigned int m_ribbon_vertex_array = 0;
-    unsigned int m_ribbon_buffer = 0;
-    unsigned int m_ground_vertex_array = 0;
-    unsigned int m_quad_buffer = 0;
-    unsigned int m_mark_buffer = 0;
+    GlVertexArray m_ribbon_vertex_array;
+    GlBuffer m_ribbon_buffer;
+    GlVertexArray m_ground_vertex_array;
+    GlBuffer m_quad_buffer;
+    GlBuffer m_mark_buffer;
+    size_t m_ribbon_capacity = 0;  // bytes of m_ribbon_buffer
+    size_t m_mark_capacity = 0;    // bytes of m_mark_buffer
     std::vector<float> m_vertices;  // ribbon triangles, reused every frame
 };
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstring>
 #include <string>
-#include <utility>
 
 #include "render/gl_check.h"
 
@@ -33,27 +32,27 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
     OffscreenTarget target;
     target.m_width = width;
     target.m_height = height;
-    glGenFramebuffers(1, &target.m_multisampled_framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, target.m_multisampled_framebuffer);
-    glGenRenderbuffers(1, &target.m_color_renderbuffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, target.m_color_renderbuffer);
+    target.m_multisampled_framebuffer = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, target.m_multisampled_framebuffer.get());
+    target.m_color_renderbuffer = make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, target.m_color_renderbuffer.get());
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_color_renderbuffer);
-    glGenRenderbuffers(1, &target.m_depth_renderbuffer);
-    glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_color_renderbuffer.get());
+    target.m_depth_renderbuffer = make_renderbuffer();
+    glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
     const GLenum multisampled_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
 
-    glGenTextures(1, &target.m_resolved_texture);
-    glBindTexture(GL_TEXTURE_2D, target.m_resolved_texture);
+    target.m_resolved_texture = make_texture();
+    glBindTexture(GL_TEXTURE_2D, target.m_resolved_texture.get());
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, 0);
-    glGenFramebuffers(1, &target.m_resolved_framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolved_framebuffer);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolved_texture, 0);
+    target.m_resolved_framebuffer = make_framebuffer();
+    glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolved_framebuffer.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolved_texture.get(), 0);
     const GLenum resolved_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
@@ -65,44 +64,16 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
     return target;
 }
 
-OffscreenTarget::~OffscreenTarget() { release(); }
-
-OffscreenTarget::OffscreenTarget(OffscreenTarget&& other) noexcept { *this = std::move(other); }
-
-OffscreenTarget& OffscreenTarget::operator=(OffscreenTarget&& other) noexcept {
-    if (this != &other) {
-        release();
-        m_width = std::exchange(other.m_width, 0);
-        m_height = std::exchange(other.m_height, 0);
-        m_multisampled_framebuffer = std::exchange(other.m_multisampled_framebuffer, 0);
-        m_color_renderbuffer = std::exchange(other.m_color_renderbuffer, 0);
-        m_depth_renderbuffer = std::exchange(other.m_depth_renderbuffer, 0);
-        m_resolved_framebuffer = std::exchange(other.m_resolved_framebuffer, 0);
-        m_resolved_texture = std::exchange(other.m_resolved_texture, 0);
-    }
-    return *this;
-}
-
-void OffscreenTarget::release() {
-    if (m_multisampled_framebuffer == 0) return;
-    const GLuint framebuffers[] = {m_multisampled_framebuffer, m_resolved_framebuffer};
-    glDeleteFramebuffers(2, framebuffers);
-    const GLuint renderbuffers[] = {m_color_renderbuffer, m_depth_renderbuffer};
-    glDeleteRenderbuffers(2, renderbuffers);
-    glDeleteTextures(1, &m_resolved_texture);
-    m_multisampled_framebuffer = 0;
-}
-
 void OffscreenTarget::begin_frame(const glm::vec3& clear_color) {
-    glBindFramebuffer(GL_FRAMEBUFFER, m_multisampled_framebuffer);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_multisampled_framebuffer.get());
     glViewport(0, 0, m_width, m_height);
     glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
 void OffscreenTarget::resolve() {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_multisampled_framebuffer);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolved_framebuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_multisampled_framebuffer.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolved_framebuffer.get());
     glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -111,7 +82,7 @@ std::vector<std::uint8_t> OffscreenTarget::read_rgba8() {
     resolve();
     const size_t row_bytes = size_t(m_width) * 4;
     std::vector<std::uint8_t> bottom_up(row_bytes * size_t(m_height));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolved_framebuffer);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_resolved_framebuffer.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "core/error.h"
+#include "render/gl_handle.h"
 
 namespace motex::render {
 
@@ -20,12 +21,8 @@ class OffscreenTarget {
 public:
     // width x height pixels (at least 1, at most GL_MAX_RENDERBUFFER_SIZE), `samples` MSAA
     // samples (clamped to GL_MAX_SAMPLES; 1 = none). Fails when the driver refuses the size.
+    // Move-only (it owns its GL objects).
     static Result<OffscreenTarget> create(int width, int height, int samples);
-    ~OffscreenTarget();
-    OffscreenTarget(OffscreenTarget&& other) noexcept;
-    OffscreenTarget& operator=(OffscreenTarget&& other) noexcept;
-    OffscreenTarget(const OffscreenTarget&) = delete;
-    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
     int width() const { return m_width; }
     int height() const { return m_height; }
@@ -35,20 +32,19 @@ public:
     // Resolves the samples and returns width x height RGBA8 pixels, top row first, alpha 255.
     std::vector<std::uint8_t> read_rgba8();
     // The resolved colour as a texture (valid after read_rgba8 or resolve), e.g. for ImGui::Image.
-    unsigned int color_texture() const { return m_resolved_texture; }
+    unsigned int color_texture() const { return m_resolved_texture.get(); }
     void resolve();
 
 private:
     OffscreenTarget() = default;
-    void release();
 
     int m_width = 0;
     int m_height = 0;
-    unsigned int m_multisampled_framebuffer = 0;
-    unsigned int m_color_renderbuffer = 0;
-    unsigned int m_depth_renderbuffer = 0;
-    unsigned int m_resolved_framebuffer = 0;
-    unsigned int m_resolved_texture = 0;
+    GlFramebuffer m_multisampled_framebuffer;
+    GlRenderbuffer m_color_renderbuffer;
+    GlRenderbuffer m_depth_renderbuffer;
+    GlFramebuffer m_resolved_framebuffer;
+    GlTexture m_resolved_texture;
 };
 
 }  // namespace motex::render

@@ -47,6 +47,11 @@ Lighting camera_lighting(const CameraMatrices& camera) {
 void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters,
                          const OverlayScene* overlays) {
     if (rect.width <= 0 || rect.height <= 0) return;
+    m_blobs.clear();
+    for (const SceneCharacter& c : characters)
+        if (c.pose != nullptr) add_shadow_blobs(*c.pose, m_blobs);
+    m_ground.update_shadows(m_blobs, m_stage);
+
     glViewport(rect.x, rect.y, rect.width, rect.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x, rect.y, rect.width, rect.height);
@@ -54,16 +59,13 @@ void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::s
 
     const CameraMatrices matrices = camera.matrices(float(rect.width) / float(rect.height));
     m_ground.draw_backdrop(m_stage);
-    m_blobs.clear();
-    for (const SceneCharacter& c : characters)
-        if (c.pose != nullptr) add_shadow_blobs(*c.pose, m_blobs);
     m_ground.draw_ground(matrices, camera.target, m_stage);
-    m_ground.draw_shadows(matrices, m_blobs, m_stage);
     if (overlays != nullptr) m_overlay.draw_ground_marks(matrices, *overlays);
 
     const Lighting lighting = camera_lighting(matrices);
     for (const SceneCharacter& c : characters)
-        if (c.pose != nullptr) m_skeleton.draw(matrices, lighting, *c.pose, c.style);
+        if (c.pose != nullptr) m_skeleton.add(*c.pose, c.style);
+    m_skeleton.draw_added(matrices, lighting);
     if (overlays != nullptr) m_overlay.draw_ribbons(matrices, *overlays);
 
     glDisable(GL_SCISSOR_TEST);

@@ -34,8 +34,8 @@ public:
 
     // Draws the scene into `rect`, leaving the viewport set to it: the stage, the ground marks
     // of `overlays` (may be null), the characters, then the overlays' ribbons. Checks GL errors
-    // after drawing; gl_errors() returns the latest report (empty when clean). The characters'
-    // bones and joints take two instanced draw calls per character.
+    // after drawing; gl_errors() returns the latest report (empty when clean). The bones and
+    // joints of all characters take two instanced draw calls in all.
     void draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters,
               const OverlayScene* overlays = nullptr);
 

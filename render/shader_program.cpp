@@ -4,7 +4,6 @@
 #include <GL/glext.h>
 
 #include <glm/gtc/type_ptr.hpp>
-#include <utility>
 
 #include "render/shader_source.h"
 
@@ -42,20 +41,6 @@ Result<GLuint> compile(GLenum stage, const std::string& name) {
 
 }  // namespace
 
-ShaderProgram::~ShaderProgram() {
-    if (m_program != 0) glDeleteProgram(m_program);
-}
-
-ShaderProgram::ShaderProgram(ShaderProgram&& other) noexcept : m_program(std::exchange(other.m_program, 0)) {}
-
-ShaderProgram& ShaderProgram::operator=(ShaderProgram&& other) noexcept {
-    if (this != &other) {
-        if (m_program != 0) glDeleteProgram(m_program);
-        m_program = std::exchange(other.m_program, 0);
-    }
-    return *this;
-}
-
 Result<ShaderProgram> ShaderProgram::build(const std::string& vertex_name, const std::string& fragment_name) {
     Result<GLuint> vertex = compile(GL_VERTEX_SHADER, vertex_name);
     if (!vertex) return vertex.error();
@@ -80,8 +65,8 @@ Result<ShaderProgram> ShaderProgram::build(const std::string& vertex_name, const
     return ShaderProgram(program);
 }
 
-void ShaderProgram::use() const { glUseProgram(m_program); }
-int ShaderProgram::location(const char* name) const { return glGetUniformLocation(m_program, name); }
+void ShaderProgram::use() const { glUseProgram(m_program.get()); }
+int ShaderProgram::location(const char* name) const { return glGetUniformLocation(m_program.get(), name); }
 void ShaderProgram::set(const char* name, int value) const { glUniform1i(location(name), value); }
 void ShaderProgram::set(const char* name, float value) const { glUniform1f(location(name), value); }
 void ShaderProgram::set(const char* name, const glm::vec2& value) const {
@@ -89,6 +74,9 @@ void ShaderProgram::set(const char* name, const glm::vec2& value) const {
 }
 void ShaderProgram::set(const char* name, const glm::vec3& value) const {
     glUniform3fv(location(name), 1, glm::value_ptr(value));
+}
+void ShaderProgram::set(const char* name, const glm::vec4& value) const {
+    glUniform4fv(location(name), 1, glm::value_ptr(value));
 }
 void ShaderProgram::set(const char* name, const glm::mat4& value) const {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(value));

@@ -5,17 +5,13 @@
 #include <glm/glm.hpp>
 
 #include "core/error.h"
+#include "render/gl_handle.h"
 
 namespace motex::render {
 
 class ShaderProgram {
 public:
-    ShaderProgram() = default;
-    ~ShaderProgram();
-    ShaderProgram(ShaderProgram&& other) noexcept;
-    ShaderProgram& operator=(ShaderProgram&& other) noexcept;
-    ShaderProgram(const ShaderProgram&) = delete;
-    ShaderProgram& operator=(const ShaderProgram&) = delete;
+    ShaderProgram() = default;  // move-only (it owns a GlProgram)
 
     // Compiles and links; the error carries the shader's file name and the driver's log.
     // Needs a current GL context.
@@ -27,6 +23,7 @@ public:
     void set(const char* name, float value) const;
     void set(const char* name, const glm::vec2& value) const;
     void set(const char* name, const glm::vec3& value) const;
+    void set(const char* name, const glm::vec4& value) const;
     void set(const char* name, const glm::mat4& value) const;
     void set_array(const char* name, const glm::vec4* values, int count) const;
 
@@ -34,7 +31,7 @@ private:
     explicit ShaderProgram(unsigned int program) : m_program(program) {}
     int location(const char* name) const;
 
-    unsigned int m_program = 0;
+    GlProgram m_program;
 };
 
 }  // namespace motex::render

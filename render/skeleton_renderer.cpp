@@ -12,6 +12,13 @@ namespace {
 
 constexpr float kMinBoneLength = 1e-3f;  // metres
 
+// A bone is at most ~10 pixels thick and a joint ~6 across at the default framing, so a few
+// hundred triangles each only cost time under a CPU rasterizer without showing: 12 sides
+// around keep both round on screen.
+constexpr int kMeshSegments = 12;
+constexpr int kBoneShoulderRings = 3;
+constexpr int kJointRings = 8;
+
 // Maps the unit bone (+Y from 0 to 1, radius 1) onto the segment from -> to with `radius`.
 glm::mat4 bone_matrix(const glm::vec3& from, const glm::vec3& to, float radius) {
     const glm::vec3 axis = to - from;
@@ -34,15 +41,18 @@ Result<SkeletonRenderer> SkeletonRenderer::create() {
     if (!program) return program.error();
     SkeletonRenderer renderer;
     renderer.m_program = std::move(*program);
-    renderer.m_bone_mesh = InstancedMesh(make_bone(14, 20));
-    renderer.m_joint_mesh = InstancedMesh(make_sphere(12, 20));
+    renderer.m_bone_mesh = InstancedMesh(make_bone(kBoneShoulderRings, kMeshSegments));
+    renderer.m_joint_mesh = InstancedMesh(make_sphere(kJointRings, kMeshSegments));
     return renderer;
 }
 
 void SkeletonRenderer::draw(const CameraMatrices& camera, const Lighting& lighting, const SkeletonPose& pose,
                             const SkeletonStyle& style) {
-    m_bones.clear();
-    m_joints.clear();
+    add(pose, style);
+    draw_added(camera, lighting);
+}
+
+void SkeletonRenderer::add(const SkeletonPose& pose, const SkeletonStyle& style) {
     for (int j = 0; j < pose.joint_count(); ++j) {
         const int parent = pose.parents[size_t(j)];
         const glm::vec3& p = pose.joints[size_t(j)];
@@ -55,7 +65,10 @@ void SkeletonRenderer::draw(const CameraMatrices& camera, const Lighting& lighti
         const float radius = std::min(style.max_bone_radius, style.bone_radius_per_length * length);
         m_bones.push_back({bone_matrix(from, p, radius), style.bone_color});
     }
+}
 
+void SkeletonRenderer::draw_added(const CameraMatrices& camera, const Lighting& lighting) {
+    if (m_bones.empty() && m_joints.empty()) return;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -71,6 +84,8 @@ void SkeletonRenderer::draw(const CameraMatrices& camera, const Lighting& lighti
     m_bone_mesh.draw(m_bones);
     m_joint_mesh.draw(m_joints);
     glDisable(GL_CULL_FACE);
+    m_bones.clear();
+    m_joints.clear();
 }
 
 }  // namespace motex::render

@@ -36,14 +36,22 @@ public:
     // that sit on their parent) are skipped.
     void draw(const CameraMatrices& camera, const Lighting& lighting, const SkeletonPose& pose, const SkeletonStyle& style);
 
+    // Batches: add() queues a pose, draw_added() draws every queued pose in two instanced draw
+    // calls in all (bones, joints), however many skeletons, and empties the queue.
+    void add(const SkeletonPose& pose, const SkeletonStyle& style);
+    void draw_added(const CameraMatrices& camera, const Lighting& lighting);
+    // Triangles of one bone and of one joint sphere (what a skeleton costs to draw).
+    int bone_triangles() const { return m_bone_mesh.triangle_count(); }
+    int joint_triangles() const { return m_joint_mesh.triangle_count(); }
+
 private:
     SkeletonRenderer() = default;
 
     ShaderProgram m_program;
     InstancedMesh m_bone_mesh;
     InstancedMesh m_joint_mesh;
-    std::vector<MeshInstance> m_bones;   // reused every frame
-    std::vector<MeshInstance> m_joints;  // reused every frame
+    std::vector<MeshInstance> m_bones;   // queued by add(), storage reused every frame
+    std::vector<MeshInstance> m_joints;  // queued by add(), storage reused every frame
 };
 
 }  // namespace motex::render

@@ -1,6 +1,7 @@
 #version 330 core
 // Ground: a metre grid with 10 cm subdivisions that fade out before they alias, tinted
-// world axes, and a radial fade into the backdrop. (Shadows are drawn after it, see shadow.frag.)
+// world axes, soft shadows from a ground-aligned texture (render/ground_renderer.h, drawn by
+// shadow.frag), and a radial fade into the backdrop.
 in vec3 v_world;
 out vec4 frag_color;
 
@@ -9,6 +10,8 @@ uniform vec3 u_minor_color;
 uniform vec3 u_major_color;
 uniform vec2 u_fade_center;
 uniform float u_fade_radius;
+uniform sampler2D u_shadow;   // 1 = unshadowed
+uniform vec4 u_shadow_rect;   // world x, z of the texture's corner; its size x, z (0: none)
 
 // 1 on a line of the lattice with the given spacing, 0 between lines; width in pixels.
 float grid_lines(vec2 p, float spacing, float width_px, out float cells_per_pixel) {
@@ -38,6 +41,11 @@ void main() {
     color = mix(color, u_major_color, major * 0.85);
     color = mix(color, vec3(0.62, 0.28, 0.27), axis_line(p.y, 1.6) * 0.6);  // the x axis (z = 0)
     color = mix(color, vec3(0.27, 0.38, 0.62), axis_line(p.x, 1.6) * 0.6);  // the z axis (x = 0)
+
+    if (u_shadow_rect.z > 0.0) {
+        vec2 uv = (p - u_shadow_rect.xy) / u_shadow_rect.zw;
+        if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) color *= texture(u_shadow, uv).r;
+    }
 
     float fade = 1.0 - smoothstep(0.35 * u_fade_radius, u_fade_radius, length(p - u_fade_center));
     frag_color = vec4(color, fade);

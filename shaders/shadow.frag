@@ -1,6 +1,7 @@
 #version 330 core
-// Darkens the ground under a blob; overlapping blobs multiply, so the shadow deepens where
-// many joints are close together (the feet) without ever going fully black.
+// One blob's darkening of the ground, drawn into the shadow texture with a blend that keeps
+// (1 - alpha) of what is there: overlapping blobs multiply, so the shadow deepens where many
+// joints are close together (the feet) without ever going fully black.
 in vec2 v_offset;
 flat in float v_strength;
 out vec4 frag_color;

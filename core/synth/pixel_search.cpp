@@ -187,6 +187,7 @@ FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_coef_reversed.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_margin.setZero(m_columns);
+    m_g_reversed = m_s.lag_weights.reverse();
     m_settled.assign(m_target_column.size(), -1);
 }
 
@@ -362,17 +363,14 @@ int FastPixelSearch::verbatim_continuation(int x, int source) const {
 // The lag coefficients 2 g_i o(t-i, y) and output window sums A(y) of this frame, and the
 // margins.
 void FastPixelSearch::prepare_frame() {
-    const Eigen::VectorXd& g = m_s.lag_weights;
+    // Vector sums (A's order does not matter: it enters only the float sums and the margins,
+    // both bounded whatever the order); the frame's serial part is what two threads cannot split.
     for (std::size_t j = 0; j < m_varying.size(); ++j) {
-        const int y = m_varying[j];
-        double a = 0.0;
-        for (int i = 1; i <= m_n; ++i) {
-            const double o = (*m_zout)(m_t - i, y);
-            a += g[i - 1] * o * o;
-            m_coef(i - 1, static_cast<Eigen::Index>(j)) = static_cast<float>(2.0 * g[i - 1] * o);
-            m_coef_reversed(m_n - i, static_cast<Eigen::Index>(j)) = m_coef(i - 1, static_cast<Eigen::Index>(j));
-        }
-        m_A(static_cast<Eigen::Index>(j)) = a;
+        const auto window = m_zout->col(m_varying[j]).segment(m_t - m_n, m_n).array();  // rows t-n .. t-1
+        const auto j_index = static_cast<Eigen::Index>(j);
+        m_coef_reversed.col(j_index) = (2.0 * m_g_reversed.array() * window).cast<float>();  // lag n first
+        m_coef.col(j_index) = m_coef_reversed.col(j_index).reverse();                         // lag 1 first
+        m_A(j_index) = (m_g_reversed.array() * window.square()).sum();
     }
     if (!m_varying.empty()) m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
 }

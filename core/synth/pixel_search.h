@@ -152,6 +152,7 @@ private:
     Eigen::MatrixXd m_cache;  // columns x candidates: this frame's exact channel distances
     Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
     Eigen::VectorXd m_S_max, m_A, m_margin;
+    Eigen::VectorXd m_g_reversed;  // g_n .. g_1, in the order of the output rows t-n .. t-1
     double m_error_scale = 0.0;
     std::vector<Block> m_blocks;  // the candidates in blocks of up to 16 rows, increasing
     std::uint32_t m_frame = 0;    // frames searched so far

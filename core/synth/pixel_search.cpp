@@ -349,10 +349,14 @@ bool FastPixelSearch::settle_verbatim_continuations(const std::vector<int>& sour
     return all;
 }
 
-int FastPixelSearch::verbatim_continuation(int x, int source) const {
+int FastPixelSearch::candidate_after(int row) const {
     const std::vector<int>& of_row = m_s.candidates->of_row;
-    if (source < 0 || source + 1 >= static_cast<int>(of_row.size())) return -1;
-    const int next = of_row[static_cast<std::size_t>(source + 1)];
+    if (row < 0 || row + 1 >= static_cast<int>(of_row.size())) return -1;
+    return of_row[static_cast<std::size_t>(row + 1)];
+}
+
+int FastPixelSearch::verbatim_continuation(int x, int source) const {
+    const int next = candidate_after(source);
     const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(x)];
     if (next < 0 || (next >= ex_begin && next < ex_end)) return -1;
     for (const auto& [y, w] : m_of_varying[static_cast<std::size_t>(x)])
@@ -569,9 +573,7 @@ void FastPixelSearch::collect_block(Part& part, const Block& b) const {
 void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
     m_probe.clear();
     const auto add_after_row = [&](int row) {
-        const std::vector<int>& of_row = m_s.candidates->of_row;
-        if (row < 0 || row + 1 >= static_cast<int>(of_row.size())) return;
-        const int next = of_row[static_cast<std::size_t>(row + 1)];
+        const int next = candidate_after(row);
         if (next >= 0 && m_probe.size() < static_cast<std::size_t>(kMaxProbeRows) &&
             std::find(m_probe.begin(), m_probe.end(), next) == m_probe.end())
             m_probe.push_back(next);

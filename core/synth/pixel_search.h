@@ -12,7 +12,7 @@
 // >= 0, so L_x(k) only grows towards D_x(k): an upper bound of each channel's best (the fast
 // distance at the candidates that continue what the channels copied, then the lowest full
 // sums so far) rules out, after each stage, a block no channel can still pick from; on a CMU
-// walk a sixth of the rows reach the last stage. Float error is bounded (|fast - exact| <=
+// walk a tenth of the rows reach the last stage. Float error is bounded (|fast - exact| <=
 // margin per channel); the candidates the bound cannot place are rescored with the
 // definition's double sums, so the picks are exact.
 #include <cmath>
@@ -109,6 +109,8 @@ private:
     void make_weights();
     void make_parts();
     bool settle_verbatim_continuations(const std::vector<int>& sources);
+    // The candidate at stacked row `row` + 1 (-1: none, or no row given): what continues a copy.
+    int candidate_after(int row) const;
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
     void join_frame(Part& part);

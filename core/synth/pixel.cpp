@@ -145,7 +145,7 @@ private:
         double sum = 0.0;
         const int row = m_cand.row[k];
         for (const auto& [y, w] : m_nb.of[x])
-            sum += w * pixel_detail::channel_window_distance(m_zout, m_t, m_in.z, row, y, m_g);
+            sum = std::fma(w, pixel_detail::channel_window_distance(m_zout, m_t, m_in.z, row, y, m_g), sum);
         return sum;
     }
 

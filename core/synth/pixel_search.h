@@ -29,7 +29,9 @@ namespace motex::pixel_detail {
 
 // Channel y's Gaussian-weighted distance between the output window before frame t and the
 // input window before stacked row `row`: the definition's double sum, one code for the
-// reference and the fast path so both see the same doubles.
+// reference and the fast path so both see the same doubles. Every multiply-add is an explicit
+// fma: GCC contracts a * b + c into one even under -std=c++20, and whether it does may differ
+// between two places the same source is inlined into, which would break "the same doubles".
 template <int Count>
 inline void channel_window_distances(const Eigen::MatrixXd& zout, int t, const Eigen::MatrixXd& z, int row,
                                      const int* ys, const Eigen::VectorXd& g, double* out) {
@@ -39,7 +41,7 @@ inline void channel_window_distances(const Eigen::MatrixXd& zout, int t, const E
     for (int i = 1; i <= static_cast<int>(g.size()); ++i)
         for (int c = 0; c < Count; ++c) {
             const double d = zout(t - i, ys[c]) - z(row - i, ys[c]);
-            sum[c] += g[i - 1] * (d * d);
+            sum[c] = std::fma(g[i - 1], d * d, sum[c]);
         }
     for (int c = 0; c < Count; ++c) out[c] = sum[c];
 }
@@ -70,6 +72,16 @@ struct SearchStats {
     long long rows_kept = 0;   // candidate rows that reached the last stage, summed over frames
     long long rows_total = 0;  // candidate rows, summed over frames
     long long settled = 0;     // choices settled by a verbatim continuation, without a search
+
+    SearchStats& operator+=(const SearchStats& o) {
+        samples += o.samples;
+        undecided += o.undecided;
+        rescored += o.rescored;
+        rows_kept += o.rows_kept;
+        rows_total += o.rows_total;
+        settled += o.settled;
+        return *this;
+    }
 };
 
 class FastPixelSearch {
@@ -96,7 +108,7 @@ public:
     // every allowed candidate is a pick.
     bool ties_everywhere(int x) const { return m_target[static_cast<std::size_t>(x)] < 0; }
 
-    const SearchStats& stats() const { return m_stats; }
+    SearchStats stats() const;
 
 private:
     struct Block;
@@ -114,6 +126,7 @@ private:
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
     void join_frame(Part& part);
+    void merge_chunk(Part& part, int chunk);
     void start_part(Part& part) const;
     void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
     bool cascade_block(Part& part, const Block& b) const;
@@ -122,9 +135,9 @@ private:
     bool keep_alive_targets(Part& part) const;
     void collect_block(Part& part, const Block& b) const;
     void probe_upper_bounds(const std::vector<int>& sources);
-    void merge(int x, std::vector<int>& picks);
-    double exact_distance(int x, int k);
-    void fill_cache(int k, int row);
+    void merge(Part& part, int x, std::vector<int>& picks) const;
+    double exact_distance(Part& part, int x, int k) const;
+    void fill_cache(Part& part, int k, int row) const;
     double threshold_of(double best) const { return (1.0 + m_s.epsilon) * best; }
     // A fast distance above this is surely no pick of x when `lowest` is the lowest one.
     double surely_out(int x, double lowest) const {
@@ -151,8 +164,6 @@ private:
     std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1
     int m_shared_copy_end = -1;                // r when every varying channel's is r, else -1
     Eigen::MatrixXd m_w_varying;
-    Eigen::MatrixXd m_cache;  // columns x candidates: this frame's exact channel distances
-    Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
     Eigen::VectorXd m_S_max, m_A, m_margin;
     Eigen::VectorXd m_g_reversed;  // g_n .. g_1, in the order of the output rows t-n .. t-1
     double m_error_scale = 0.0;
@@ -166,10 +177,8 @@ private:
     const Eigen::MatrixXd* m_zout = nullptr;
     const std::vector<std::pair<int, int>>* m_excluded = nullptr;
     int m_t = 0;
-    std::vector<std::pair<int, float>> m_near;
-    std::vector<double> m_near_exact;
-    std::vector<int> m_missing;  // exact_distance: the channels not cached yet
-    SearchStats m_stats;
+    std::vector<std::vector<int>>* m_picks = nullptr;
+    SearchStats m_stats;  // the frames' rows (the parts count their choices)
 };
 
 }  // namespace motex::pixel_detail

@@ -230,6 +230,7 @@ FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
     order_channels();
     precompute_window_squares();
     make_weights();
+    make_groups();
     make_parts();
     m_A.resize(static_cast<Eigen::Index>(m_varying.size()));
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
@@ -322,6 +323,44 @@ void FastPixelSearch::make_weights() {
     // error is far below kDoubleErrorScale.
     const int terms = nonzeros > 0 ? (m_dense ? varying : static_cast<int>(most)) : 0;
     m_error_scale = 1.25 * (2.0 * m_n + 2.0 * terms + 13.0) * kFloatUnit + kDoubleErrorScale;
+}
+
+// Greedy fours: each takes the lowest unassigned target, then three times the target that keeps
+// the four's least weights summed over the first stage highest (the tighter the four's bound,
+// the more fours the first stage skips: on CMU 07_05 fours in column order skipped 58% of
+// their block visits, 91% of those where all four targets fail their own bounds).
+void FastPixelSearch::make_groups() {
+    if (!m_dense || m_stage_end.size() < 2) return;
+    const int first = m_stage_end.front(), targets = static_cast<int>(m_target_column.size());
+    std::vector<bool> taken(static_cast<std::size_t>(targets), false);
+    Eigen::VectorXf least(first);
+    for (int seed = 0; seed < targets; ++seed) {
+        if (taken[seed]) continue;
+        std::array<int, 4> group{seed, -1, -1, -1};
+        taken[seed] = true;
+        least = m_wt.col(seed).head(first);
+        for (int member = 1; member < 4; ++member) {
+            int best = -1;
+            float best_sum = -1.0f;
+            for (int t = seed + 1; t < targets; ++t) {
+                if (taken[t]) continue;
+                const float sum = least.cwiseMin(m_wt.col(t).head(first)).sum();
+                if (sum > best_sum) best = t, best_sum = sum;
+            }
+            if (best < 0) break;
+            group[member] = best;
+            taken[best] = true;
+            least = least.cwiseMin(m_wt.col(best).head(first));
+        }
+        m_groups.push_back(group);
+    }
+    m_group_wt.resize(first, static_cast<Eigen::Index>(m_groups.size()));
+    for (std::size_t g = 0; g < m_groups.size(); ++g) {
+        auto column = m_group_wt.col(static_cast<Eigen::Index>(g));
+        column = m_wt.col(m_groups[g][0]).head(first);
+        for (int member : m_groups[g])
+            if (member >= 0) column = column.cwiseMin(m_wt.col(member).head(first));
+    }
 }
 
 // Threads: setup.threads (0: the hardware's), at most one per 128 candidates (fewer rows do
@@ -503,6 +542,10 @@ bool FastPixelSearch::cascade_block(Part& part, const Block& b) const {
         const int first = s == 0 ? 0 : m_stage_end[static_cast<std::size_t>(s - 1)];
         const int last = m_stage_end[static_cast<std::size_t>(s)];
         block_distances(part, b, first, last);
+        if (s == 0 && !m_groups.empty()) {  // never the last stage (make_groups)
+            if (!first_stage_by_groups(part, b)) return false;
+            continue;
+        }
         block_accumulate(part, first, last, s == 0);
         if (s == 0 && b.length < kBlockRows)  // lanes past the end stay above every bound
             for (int xi : part.alive) part.L.col(xi).tail(kBlockRows - b.length).setConstant(kInfinity);
@@ -522,6 +565,50 @@ bool FastPixelSearch::keep_alive_targets(Part& part) const {
     }
     part.alive.resize(kept);
     return kept > 0;
+}
+
+// The first stage by fours of targets: a four whose least-weight sum is above the highest of
+// its targets' bounds on every row is skipped whole. Each least weight is at most its targets'
+// weight, and an E below 0 (float rounding of a sum >= 0) is within the margin, so the four's
+// sum is at most each target's plus less than a margin, which the bound's second margin covers.
+// False when no target is kept.
+bool FastPixelSearch::first_stage_by_groups(Part& part, const Block& b) const {
+    const int last = m_stage_end.front(), groups = static_cast<int>(m_groups.size());
+    part.alive.clear();
+    for (int g0 = 0; g0 < groups; g0 += 4) {
+        // Four fours' sums side by side: one alone is a chain of dependent multiply-adds.
+        Lanes least[4] = {Lanes::Zero(), Lanes::Zero(), Lanes::Zero(), Lanes::Zero()};
+        const int fours = std::min(4, groups - g0);
+        for (int j = 0; j < last; ++j) {
+            const Lanes e = part.E.col(j).array();
+            for (int q = 0; q < fours; ++q) least[q] += e * m_group_wt(j, g0 + q);
+        }
+        for (int q = 0; q < fours; ++q) {
+            if (b.length < kBlockRows) least[q].tail(kBlockRows - b.length).setConstant(kInfinity);
+            add_alive_of_group(part, b, g0 + q, least[q].data());
+        }
+    }
+    return !part.alive.empty();
+}
+
+// One four of the first stage, given its least-weight sums (see first_stage_by_groups): its
+// targets not settled are summed and kept when some row is at or below their own bound.
+void FastPixelSearch::add_alive_of_group(Part& part, const Block& b, int g, const float* least) const {
+    int live[4];
+    int count = 0;
+    float bound = -kInfinity;
+    for (int xi : m_groups[static_cast<std::size_t>(g)])
+        if (xi >= 0 && m_settled[static_cast<std::size_t>(xi)] < 0) {
+            live[count++] = xi;
+            bound = std::max(bound, part.bound[static_cast<std::size_t>(xi)]);
+        }
+    if (count == 0 || !any_at_or_below(least, bound)) return;
+    accumulate_targets(part, live, count, 0, m_stage_end.front(), true);
+    for (int i = 0; i < count; ++i) {
+        float* l = part.L.col(live[i]).data();
+        if (b.length < kBlockRows) std::fill(l + b.length, l + kBlockRows, kInfinity);
+        if (any_at_or_below(l, part.bound[static_cast<std::size_t>(live[i])])) part.alive.push_back(live[i]);
+    }
 }
 
 // E(k, y) = S(k, y) + a - sum_i coef_i z(k - i) for one block of candidates (z points at the
@@ -576,10 +663,16 @@ void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool fir
         }
         return;
     }
-    const std::size_t count = alive.size();
-    std::size_t a = 0;
-    for (; a + 4 <= count; a += 4) {
-        const int x0 = alive[a], x1 = alive[a + 1], x2 = alive[a + 2], x3 = alive[a + 3];
+    const int count = static_cast<int>(alive.size());
+    for (int a = 0; a < count; a += 4) accumulate_targets(part, alive.data() + a, std::min(4, count - a), first, last, first_stage);
+}
+
+// L += E(:, first..last) W^T(first..last, :) for `count` <= 4 targets (dense weights).
+void FastPixelSearch::accumulate_targets(Part& part, const int* targets, int count, int first, int last,
+                                         bool first_stage) const {
+    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
+    if (count == 4) {
+        const int x0 = targets[0], x1 = targets[1], x2 = targets[2], x3 = targets[3];
         Lanes l0 = start(x0), l1 = start(x1), l2 = start(x2), l3 = start(x3);
         const float* w0 = m_wt.col(x0).data();
         const float* w1 = m_wt.col(x1).data();
@@ -596,9 +689,10 @@ void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool fir
         part.L.col(x1) = l1;
         part.L.col(x2) = l2;
         part.L.col(x3) = l3;
+        return;
     }
-    for (; a < count; ++a) {
-        const int xi = alive[a];
+    for (int a = 0; a < count; ++a) {
+        const int xi = targets[a];
         Lanes l = start(xi);
         const float* w = m_wt.col(xi).data();
         for (int j = first; j < last; ++j) l += part.E.col(j).array() * w[j];

@@ -15,6 +15,7 @@
 // walk a tenth of the rows reach the last stage. Float error is bounded (|fast - exact| <=
 // margin per channel); the candidates the bound cannot place are rescored with the
 // definition's double sums, so the picks are exact.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -119,6 +120,7 @@ private:
     void order_channels();
     void precompute_window_squares();
     void make_weights();
+    void make_groups();
     void make_parts();
     bool settle_verbatim_continuations(const std::vector<int>& sources);
     // The candidate at stacked row `row` + 1 (-1: none, or no row given): what continues a copy.
@@ -130,6 +132,9 @@ private:
     void start_part(Part& part) const;
     void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
     bool cascade_block(Part& part, const Block& b) const;
+    bool first_stage_by_groups(Part& part, const Block& b) const;
+    void add_alive_of_group(Part& part, const Block& b, int g, const float* least) const;
+    void accumulate_targets(Part& part, const int* targets, int count, int first, int last, bool first_stage) const;
     void block_distances(Part& part, const Block& b, int first, int last) const;
     void block_accumulate(Part& part, int first, int last, bool first_stage) const;
     bool keep_alive_targets(Part& part) const;
@@ -157,6 +162,11 @@ private:
     std::vector<std::vector<std::pair<int, float>>> m_slot_weights;  // per target: (slot, w) of its neighbours
     std::vector<int> m_stage_end;              // cascade: the channel slots summed by each stage end here
     bool m_dense = true;
+    // Dense weights: the targets in fours of similar weights, and per four the least weight of
+    // its targets on each first-stage channel. A four's sum with those is at most each of its
+    // targets' sums: above the highest of their bounds, the stage skips all four.
+    std::vector<std::array<int, 4>> m_groups;  // target indices, -1 past the last
+    Eigen::MatrixXf m_group_wt;                // first-stage channel slots x groups
     Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
     std::vector<int> m_probe;                  // this frame's probed candidates
     std::vector<double> m_upper;               // per target: an upper bound of the exact best

@@ -202,7 +202,9 @@ private:
         unsigned seen = 0;
         for (;;) {
             spin_while([&] { return m_generation.load(std::memory_order_acquire) == seen; });
-            m_generation.wait(seen);  // futex wait when the spin ran out
+            // A futex wait only when the spin ran out: wait() registers as a waiter even when it
+            // returns at once, and a registered waiter makes the next wake() a system call.
+            if (m_generation.load() == seen) m_generation.wait(seen);
             seen = m_generation.load();
             if (m_stop.load()) return;
             m_job(part);
@@ -354,8 +356,10 @@ void FastPixelSearch::make_groups() {
         }
         m_groups.push_back(group);
     }
-    m_group_wt.resize(first, static_cast<Eigen::Index>(m_groups.size()));
+    while (m_groups.size() % 4 != 0) m_groups.push_back({-1, -1, -1, -1});  // the stage sums fours of fours
+    m_group_wt.setZero(first, static_cast<Eigen::Index>(m_groups.size()));
     for (std::size_t g = 0; g < m_groups.size(); ++g) {
+        if (m_groups[g][0] < 0) continue;
         auto column = m_group_wt.col(static_cast<Eigen::Index>(g));
         column = m_wt.col(m_groups[g][0]).head(first);
         for (int member : m_groups[g])
@@ -577,16 +581,20 @@ bool FastPixelSearch::first_stage_by_groups(Part& part, const Block& b) const {
     part.alive.clear();
     for (int g0 = 0; g0 < groups; g0 += 4) {
         // Four fours' sums side by side: one alone is a chain of dependent multiply-adds.
-        Lanes least[4] = {Lanes::Zero(), Lanes::Zero(), Lanes::Zero(), Lanes::Zero()};
-        const int fours = std::min(4, groups - g0);
+        Lanes least0 = Lanes::Zero(), least1 = Lanes::Zero(), least2 = Lanes::Zero(), least3 = Lanes::Zero();
+        const float* w0 = m_group_wt.col(g0).data();
+        const float* w1 = m_group_wt.col(g0 + 1).data();
+        const float* w2 = m_group_wt.col(g0 + 2).data();
+        const float* w3 = m_group_wt.col(g0 + 3).data();
         for (int j = 0; j < last; ++j) {
             const Lanes e = part.E.col(j).array();
-            for (int q = 0; q < fours; ++q) least[q] += e * m_group_wt(j, g0 + q);
+            least0 += e * w0[j];
+            least1 += e * w1[j];
+            least2 += e * w2[j];
+            least3 += e * w3[j];
         }
-        for (int q = 0; q < fours; ++q) {
-            if (b.length < kBlockRows) least[q].tail(kBlockRows - b.length).setConstant(kInfinity);
-            add_alive_of_group(part, b, g0 + q, least[q].data());
-        }
+        const Lanes* least[4] = {&least0, &least1, &least2, &least3};
+        for (int q = 0; q < 4; ++q) add_alive_of_group(part, b, g0 + q, least[q]->data());
     }
     return !part.alive.empty();
 }
@@ -602,7 +610,9 @@ void FastPixelSearch::add_alive_of_group(Part& part, const Block& b, int g, cons
             live[count++] = xi;
             bound = std::max(bound, part.bound[static_cast<std::size_t>(xi)]);
         }
-    if (count == 0 || !any_at_or_below(least, bound)) return;
+    if (count == 0) return;
+    // Lanes past a short block's end are 0 here: only the block's rows count.
+    if ((rows_at_or_below(least, bound) & row_bits(0, b.length)) == 0) return;
     accumulate_targets(part, live, count, 0, m_stage_end.front(), true);
     for (int i = 0; i < count; ++i) {
         float* l = part.L.col(live[i]).data();

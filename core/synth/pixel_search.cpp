@@ -28,8 +28,6 @@ constexpr double kFloatUnit = 0x1.0p-24;
 constexpr int kBlockRows = 16;
 // At most this many distinct candidates are probed for the upper bounds of a frame.
 constexpr int kMaxProbeRows = 16;
-// The merge goes to the threads in chunks of this many columns.
-constexpr int kMergeColumns = 8;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // One block's rows of one channel or target: one AVX-512 register.
 using Lanes = Eigen::Array<float, kBlockRows, 1>;
@@ -95,14 +93,6 @@ struct FastPixelSearch::Part {
     std::vector<int> lowest_candidate;  // per target: where (-1: none)
     std::vector<std::vector<std::pair<int, float>>> near;  // per target: (candidate, fast D) near the best
     long long rows_kept = 0;     // rows that went through every stage this frame
-
-    // The merge of the columns this part took, after every part's blocks.
-    std::vector<std::pair<int, float>> near_all;  // one column's near candidates of all parts
-    std::vector<double> near_exact;
-    std::vector<int> missing;  // exact_distance: the channels not cached yet
-    Eigen::MatrixXd cache;     // columns x candidates: exact channel distances (allocated when first needed)
-    Eigen::MatrixXi stamp;     // the output frame each was computed for
-    SearchStats stats;         // the choices this part made
 };
 
 namespace {
@@ -120,39 +110,26 @@ void spin_while(Busy busy) {
 
 }  // namespace
 
-// The jobs of one frame, the blocks and then the merge's chunks of columns, taken one at a time
-// by whichever threads are running, so a thread the system has paused holds the frame up by at
-// most the job it took, not by a fixed share. Each take is tagged with the frame: a thread that
-// wakes late cannot take a job of the next. A merge chunk waits until every block is done.
+// The blocks of one frame, taken one at a time by whichever threads are running, so a thread
+// the system has paused holds the frame up by at most the block it took, not by a fixed share.
+// Each take is tagged with the frame: a thread that wakes late cannot take a block of the next.
+// (The merge stays on the caller's thread: spread over the threads as well, after a second
+// wait for every block, it made 2 threads slower on a loaded machine.)
 class FastPixelSearch::BlockQueue {
 public:
-    BlockQueue(int blocks, int chunks)
-        : m_blocks(blocks), m_jobs(static_cast<std::uint64_t>(blocks) + static_cast<std::uint64_t>(chunks)) {}
+    explicit BlockQueue(int blocks) : m_blocks(static_cast<std::uint64_t>(blocks)) {}
 
     // Before the threads are woken for the frame.
-    void open(std::uint32_t frame) {
-        m_done.store(0);
-        m_ticket.store(std::uint64_t{frame} << 32);
-    }
+    void open(std::uint32_t frame) { m_ticket.store(std::uint64_t{frame} << 32); }
     std::uint32_t frame() const { return static_cast<std::uint32_t>(m_ticket.load() >> 32); }
 
-    // The next job of `frame` (blocks are 0 .. blocks - 1), or -1 when it has none left (or is over).
+    // The next block of `frame`, or -1 when it has none left (or is over).
     int take(std::uint32_t frame) {
         std::uint64_t ticket = m_ticket.load();
         for (;;) {
-            if ((ticket >> 32) != frame || (ticket & 0xffffffffu) >= m_jobs) return -1;
+            if ((ticket >> 32) != frame || (ticket & 0xffffffffu) >= m_blocks) return -1;
             if (m_ticket.compare_exchange_weak(ticket, ticket + 1)) return static_cast<int>(ticket & 0xffffffffu);
         }
-    }
-    bool is_block(int job) const { return job < m_blocks; }
-    int chunk_of(int job) const { return job - m_blocks; }
-
-    void block_done() {
-        if (m_done.fetch_add(1) + 1 == m_blocks) m_done.notify_all();
-    }
-    void wait_until_blocks_done() {
-        spin_while([&] { return m_done.load() != m_blocks; });
-        for (int done = m_done.load(); done != m_blocks; done = m_done.load()) m_done.wait(done);
     }
 
     // A thread is inside from before its first take to after its last block: the frame is
@@ -167,10 +144,8 @@ public:
     }
 
 private:
-    const int m_blocks;
-    const std::uint64_t m_jobs;
-    std::atomic<std::uint64_t> m_ticket{0};  // frame << 32 | next job
-    std::atomic<int> m_done{0};              // blocks done this frame
+    const std::uint64_t m_blocks;
+    std::atomic<std::uint64_t> m_ticket{0};  // frame << 32 | next block
     std::atomic<int> m_inside{0};
 };
 
@@ -234,6 +209,8 @@ FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
     make_weights();
     make_groups();
     make_parts();
+    m_cache.resize(m_columns, m_candidates);
+    m_stamp.setConstant(m_columns, m_candidates, -1);
     m_A.resize(static_cast<Eigen::Index>(m_varying.size()));
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_coef_reversed.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
@@ -329,8 +306,8 @@ void FastPixelSearch::make_weights() {
 
 // Greedy fours: each takes the lowest unassigned target, then three times the target that keeps
 // the four's least weights summed over the first stage highest (the tighter the four's bound,
-// the more fours the first stage skips: on CMU 07_05 fours in column order skipped 58% of
-// their block visits, 91% of those where all four targets fail their own bounds).
+// the more fours the first stage skips: on CMU 07_05 they skip 58% of their block visits,
+// nine in ten of those where all four targets fail their own bounds).
 void FastPixelSearch::make_groups() {
     if (!m_dense || m_stage_end.size() < 2) return;
     const int first = m_stage_end.front(), targets = static_cast<int>(m_target_column.size());
@@ -373,7 +350,7 @@ void FastPixelSearch::make_parts() {
     for (const CandidateSegment& seg : m_s.candidates->segments)
         for (int off = 0; off < seg.length; off += kBlockRows)
             m_blocks.push_back({seg.first_candidate + off, seg.first_row + off, std::min(kBlockRows, seg.length - off)});
-    m_queue = std::make_unique<BlockQueue>(static_cast<int>(m_blocks.size()), (m_columns + kMergeColumns - 1) / kMergeColumns);
+    m_queue = std::make_unique<BlockQueue>(static_cast<int>(m_blocks.size()));
     const int wanted = m_s.threads > 0 ? m_s.threads : static_cast<int>(std::thread::hardware_concurrency());
     const int parts = std::clamp(std::min(wanted, m_candidates / 128), 1, 64);
     const int varying = static_cast<int>(m_varying.size()), targets = static_cast<int>(m_target_column.size());
@@ -408,11 +385,10 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
         if (m_copy_end[static_cast<std::size_t>(y)] != m_shared_copy_end) m_shared_copy_end = -1;
     m_t = t;
     m_excluded = &excluded;
-    m_picks = &picks;
     const bool every_target_settled = settle_verbatim_continuations(sources);
     picks.resize(static_cast<std::size_t>(m_columns));
     if (every_target_settled) {
-        for (int x = 0; x < m_columns; ++x) merge(*m_parts.front(), x, picks[x]);
+        for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
         return;
     }
     prepare_frame();
@@ -421,6 +397,7 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
     if (m_workers) m_workers->wake();
     join_frame(*m_parts.front());
     m_queue->wait_until_empty();
+    for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
     m_stats.rows_total += m_candidates;
     for (const auto& part : m_parts)
         if (part->frame == m_frame) m_stats.rows_kept += part->rows_kept;
@@ -473,40 +450,22 @@ void FastPixelSearch::prepare_frame() {
     if (!m_varying.empty()) m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
 }
 
-SearchStats FastPixelSearch::stats() const {
-    SearchStats sum = m_stats;
-    for (const auto& part : m_parts) sum += part->stats;
-    return sum;
-}
-
-// Takes jobs of the open frame until none is left; a part that takes no block keeps its last
+// Takes blocks of the open frame until none is left; a part that takes none keeps its last
 // frame's number, and the merge passes it over.
 void FastPixelSearch::join_frame(Part& part) {
     m_queue->enter();
     const std::uint32_t frame = m_queue->frame();
-    for (int job = m_queue->take(frame); job >= 0; job = m_queue->take(frame)) {
-        if (!m_queue->is_block(job)) {
-            m_queue->wait_until_blocks_done();
-            merge_chunk(part, m_queue->chunk_of(job));
-            continue;
-        }
+    for (int i = m_queue->take(frame); i >= 0; i = m_queue->take(frame)) {
         if (part.frame != frame) {
             start_part(part);
             part.frame = frame;
         }
-        const Block& b = m_blocks[static_cast<std::size_t>(job)];
-        if (cascade_block(part, b)) {
-            part.rows_kept += b.length;
-            collect_block(part, b);
-        }
-        m_queue->block_done();
+        const Block& b = m_blocks[static_cast<std::size_t>(i)];
+        if (!cascade_block(part, b)) continue;
+        part.rows_kept += b.length;
+        collect_block(part, b);
     }
     m_queue->leave();
-}
-
-void FastPixelSearch::merge_chunk(Part& part, int chunk) {
-    const int end = std::min(m_columns, (chunk + 1) * kMergeColumns);
-    for (int x = chunk * kMergeColumns; x < end; ++x) merge(part, x, (*m_picks)[static_cast<std::size_t>(x)]);
 }
 
 // Each target starts from the probes' upper bound of its best; a settled one keeps no row.
@@ -793,55 +752,53 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
 // in, one more than a margin above it surely out. Usually that settles all (epsilon is a 10%
 // band, the margin a few float ulps); otherwise the best and the candidates near the
 // threshold get their exact distances.
-void FastPixelSearch::merge(Part& part, int x, std::vector<int>& picks) const {
+void FastPixelSearch::merge(int x, std::vector<int>& picks) {
     picks.clear();
-    SearchStats& stats = part.stats;
-    ++stats.samples;
+    ++m_stats.samples;
     if (ties_everywhere(x)) return;
     const auto xi = static_cast<std::size_t>(m_target[x]);
     if (m_settled[xi] >= 0) {
         picks.push_back(m_settled[xi]);
-        ++stats.settled;
+        ++m_stats.settled;
         return;
     }
     float lowest_f = kInfinity;
-    for (const auto& other : m_parts)
-        if (other->frame == m_frame) lowest_f = std::min(lowest_f, other->lowest[xi]);
+    for (const auto& part : m_parts)
+        if (part->frame == m_frame) lowest_f = std::min(lowest_f, part->lowest[xi]);
     const double lowest = lowest_f, margin = margin_of(x);
     const double slack = margin + 1e-12 * std::abs(lowest);
     const double surely_in = threshold_of(lowest - slack) - slack, out = surely_out(x, lowest);
-    std::vector<std::pair<int, float>>& near = part.near_all;
-    near.clear();
-    for (const auto& other : m_parts)
-        if (other->frame == m_frame)
-            for (const auto& kd : other->near[xi])
-                if (kd.second <= out) near.push_back(kd);
+    m_near.clear();
+    for (const auto& part : m_parts)
+        if (part->frame == m_frame)
+            for (const auto& kd : part->near[xi])
+                if (kd.second <= out) m_near.push_back(kd);
     // The threads took blocks in no fixed order; the picks go out increasing.
-    if (m_parts.size() > 1) std::sort(near.begin(), near.end());
-    // The exact best is always a pick, and it is in near (its fast distance is within a
+    if (m_parts.size() > 1) std::sort(m_near.begin(), m_near.end());
+    // The exact best is always a pick, and it is in m_near (its fast distance is within a
     // margin of it, the lowest's within a margin of the lowest's exact one): alone, it is all.
-    if (near.size() == 1 ||
-        std::all_of(near.begin(), near.end(), [&](const auto& kd) { return kd.second < surely_in; })) {
-        for (const auto& kd : near) picks.push_back(kd.first);
+    if (m_near.size() == 1 ||
+        std::all_of(m_near.begin(), m_near.end(), [&](const auto& kd) { return kd.second < surely_in; })) {
+        for (const auto& kd : m_near) picks.push_back(kd.first);
         return;
     }
-    ++stats.undecided;
-    part.near_exact.assign(near.size(), -1.0);  // distances are >= 0: -1 is "not computed"
+    ++m_stats.undecided;
+    m_near_exact.assign(m_near.size(), -1.0);  // distances are >= 0: -1 is "not computed"
     const auto exact_at = [&](std::size_t i) {
-        if (part.near_exact[i] < 0.0) {
-            part.near_exact[i] = exact_distance(part, x, near[i].first);
-            ++stats.rescored;
+        if (m_near_exact[i] < 0.0) {
+            m_near_exact[i] = exact_distance(x, m_near[i].first);
+            ++m_stats.rescored;
         }
-        return part.near_exact[i];
+        return m_near_exact[i];
     };
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < near.size(); ++i)
-        if (near[i].second <= lowest + 2.0 * margin) best = std::min(best, exact_at(i));
+    for (std::size_t i = 0; i < m_near.size(); ++i)
+        if (m_near[i].second <= lowest + 2.0 * margin) best = std::min(best, exact_at(i));
     const double threshold = threshold_of(best);
-    for (std::size_t i = 0; i < near.size(); ++i) {
-        const double d = near[i].second;
+    for (std::size_t i = 0; i < m_near.size(); ++i) {
+        const double d = m_near[i].second;
         if (d > threshold + margin) continue;
-        if (d < threshold - margin || exact_at(i) <= threshold) picks.push_back(near[i].first);
+        if (d < threshold - margin || exact_at(i) <= threshold) picks.push_back(m_near[i].first);
     }
 }
 
@@ -849,35 +806,30 @@ void FastPixelSearch::merge(Part& part, int x, std::vector<int>& picks) const {
 // Zero are the constant channels and those whose window is a verbatim copy of the one before
 // k (every difference is 0). The other channel distances are cached per frame; the missing
 // ones are computed four at a time.
-double FastPixelSearch::exact_distance(Part& part, int x, int k) const {
+double FastPixelSearch::exact_distance(int x, int k) {
     const int row = m_s.candidates->row[static_cast<std::size_t>(k)];
     if (m_shared_copy_end >= 0 && m_shared_copy_end == row - 1) return 0.0;  // every varying window copied
-    if (part.cache.size() == 0) {
-        part.cache.resize(m_columns, m_candidates);
-        part.stamp.setConstant(m_columns, m_candidates, -1);
-    }
-    part.missing.clear();
+    m_missing.clear();
     for (const auto& [y, w] : m_of_varying[x])
-        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1 && part.stamp(y, k) != m_t) part.missing.push_back(y);
-    fill_cache(part, k, row);
+        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1 && m_stamp(y, k) != m_t) m_missing.push_back(y);
+    fill_cache(k, row);
     double sum = 0.0;
     for (const auto& [y, w] : m_of_varying[x])
-        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1) sum = std::fma(w, part.cache(y, k), sum);  // as the reference sums
+        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1) sum = std::fma(w, m_cache(y, k), sum);  // as the reference sums
     return sum;
 }
 
-void FastPixelSearch::fill_cache(Part& part, int k, int row) const {
+void FastPixelSearch::fill_cache(int k, int row) {
     const Eigen::MatrixXd& z = m_s.inputs->z;
-    const std::vector<int>& missing = part.missing;
-    const std::size_t count = missing.size();
+    const std::size_t count = m_missing.size();
     double d[4];
     std::size_t i = 0;
     for (; i + 4 <= count; i += 4) {
-        channel_window_distances<4>(*m_zout, m_t, z, row, missing.data() + i, m_s.lag_weights, d);
-        for (int c = 0; c < 4; ++c) part.cache(missing[i + c], k) = d[c];
+        channel_window_distances<4>(*m_zout, m_t, z, row, m_missing.data() + i, m_s.lag_weights, d);
+        for (int c = 0; c < 4; ++c) m_cache(m_missing[i + c], k) = d[c];
     }
-    for (; i < count; ++i) part.cache(missing[i], k) = channel_window_distance(*m_zout, m_t, z, row, missing[i], m_s.lag_weights);
-    for (int y : missing) part.stamp(y, k) = m_t;
+    for (; i < count; ++i) m_cache(m_missing[i], k) = channel_window_distance(*m_zout, m_t, z, row, m_missing[i], m_s.lag_weights);
+    for (int y : m_missing) m_stamp(y, k) = m_t;
 }
 
 }  // namespace motex::pixel_detail

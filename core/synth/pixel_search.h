@@ -12,9 +12,11 @@
 // >= 0, so L_x(k) only grows towards D_x(k): an upper bound of each channel's best (the fast
 // distance at the candidates that continue what the channels copied, then the lowest full
 // sums so far) rules out, after each stage, a block no channel can still pick from; on a CMU
-// walk a tenth of the rows reach the last stage. Float error is bounded (|fast - exact| <=
-// margin per channel); the candidates the bound cannot place are rescored with the
-// definition's double sums, so the picks are exact.
+// walk a tenth of the rows reach the last stage. The first stage, where every target is still
+// in, first sums fours of targets with their least weights and skips a four that sum rules
+// out. Float error is bounded (|fast - exact| <= margin per channel); the candidates the bound
+// cannot place are rescored with the definition's double sums, so the picks are exact. The
+// blocks go to the threads one at a time.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -73,16 +75,6 @@ struct SearchStats {
     long long rows_kept = 0;   // candidate rows that reached the last stage, summed over frames
     long long rows_total = 0;  // candidate rows, summed over frames
     long long settled = 0;     // choices settled by a verbatim continuation, without a search
-
-    SearchStats& operator+=(const SearchStats& o) {
-        samples += o.samples;
-        undecided += o.undecided;
-        rescored += o.rescored;
-        rows_kept += o.rows_kept;
-        rows_total += o.rows_total;
-        settled += o.settled;
-        return *this;
-    }
 };
 
 class FastPixelSearch {
@@ -109,7 +101,7 @@ public:
     // every allowed candidate is a pick.
     bool ties_everywhere(int x) const { return m_target[static_cast<std::size_t>(x)] < 0; }
 
-    SearchStats stats() const;
+    const SearchStats& stats() const { return m_stats; }
 
 private:
     struct Block;
@@ -128,7 +120,6 @@ private:
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
     void join_frame(Part& part);
-    void merge_chunk(Part& part, int chunk);
     void start_part(Part& part) const;
     void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
     bool cascade_block(Part& part, const Block& b) const;
@@ -140,9 +131,9 @@ private:
     bool keep_alive_targets(Part& part) const;
     void collect_block(Part& part, const Block& b) const;
     void probe_upper_bounds(const std::vector<int>& sources);
-    void merge(Part& part, int x, std::vector<int>& picks) const;
-    double exact_distance(Part& part, int x, int k) const;
-    void fill_cache(Part& part, int k, int row) const;
+    void merge(int x, std::vector<int>& picks);
+    double exact_distance(int x, int k);
+    void fill_cache(int k, int row);
     double threshold_of(double best) const { return (1.0 + m_s.epsilon) * best; }
     // A fast distance above this is surely no pick of x when `lowest` is the lowest one.
     double surely_out(int x, double lowest) const {
@@ -174,6 +165,8 @@ private:
     std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1
     int m_shared_copy_end = -1;                // r when every varying channel's is r, else -1
     Eigen::MatrixXd m_w_varying;
+    Eigen::MatrixXd m_cache;  // columns x candidates: this frame's exact channel distances
+    Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
     Eigen::VectorXd m_S_max, m_A, m_margin;
     Eigen::VectorXd m_g_reversed;  // g_n .. g_1, in the order of the output rows t-n .. t-1
     double m_error_scale = 0.0;
@@ -187,8 +180,10 @@ private:
     const Eigen::MatrixXd* m_zout = nullptr;
     const std::vector<std::pair<int, int>>* m_excluded = nullptr;
     int m_t = 0;
-    std::vector<std::vector<int>>* m_picks = nullptr;
-    SearchStats m_stats;  // the frames' rows (the parts count their choices)
+    std::vector<std::pair<int, float>> m_near;
+    std::vector<double> m_near_exact;
+    std::vector<int> m_missing;  // exact_distance: the channels not cached yet
+    SearchStats m_stats;
 };
 
 }  // namespace motex::pixel_detail

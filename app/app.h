@@ -76,6 +76,8 @@ public:
     Status set_view(const std::string& name, bool shown);
     // Draws the clip `copies` times in the 3D view (frame-time measurements, --skeletons).
     void set_skeleton_copies(int copies) { m_viewport.set_copies(copies); }
+    // The 3D view (its render scale, MSAA samples and render counts; app/viewport_panel.h).
+    ViewportPanel& viewport() { return m_viewport; }
 
     // Draws only `panel` over the whole window (`motex --panel NAME`); nullopt: the whole UI.
     void show_only(std::optional<PanelId> panel) { m_solo = panel; }

@@ -21,6 +21,15 @@ bool parse_size(const std::string& text, int& width, int& height) {
            width <= kMaxImageSide && height <= kMaxImageSide;
 }
 
+bool parse_render_scale(const std::string& text, std::optional<float>& out) {
+    float scale = 0.0f;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, scale);
+    if (ec != std::errc() || ptr != end || !(scale >= 0.25f && scale <= 1.0f)) return false;
+    out = scale;
+    return true;
+}
+
 bool parse_seconds(const std::string& text, double& out) {
     const char* end = text.data() + text.size();
     const auto [ptr, ec] = std::from_chars(text.data(), end, out);
@@ -33,14 +42,17 @@ Error flag_error(const std::string& message) { return make_error("motex", messag
 
 std::string usage_text() {
     return "usage: motex [--skeletons K] [FILE]\n"
-           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
-           "       motex --benchmark N [--size WxH] [--msaa N] [--skeletons K] [FILE]\n"
+           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--render-scale S] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
+           "       motex --benchmark N [--size WxH] [--msaa N] [--render-scale S] [--skeletons K] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
            "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
            "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
            "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
            "--plots (headless modes) also draws the docked plots window.\n"
-           "--skeletons K draws the clip K times side by side (1 to 64), to load and time frames.\n";
+           "--skeletons K draws the clip K times side by side (1 to 64), to load and time frames.\n"
+           "--msaa N sets the 3D view's MSAA samples (1 to 8, default 4); --render-scale S (0.25 to 1)\n"
+           "renders the 3D view at that scale always (default: below 1 only while it moves and\n"
+           "frames run over budget; screenshots at full scale).\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
@@ -66,6 +78,10 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             if (!has_value || !parse_int(arguments[i + 1], options.msaa_samples) || options.msaa_samples < 1 ||
                 options.msaa_samples > 8)
                 return flag_error("expected a sample count (1 to 8) after --msaa");
+            ++i;
+        } else if (arg == "--render-scale") {
+            if (!has_value || !parse_render_scale(arguments[i + 1], options.render_scale))
+                return flag_error("expected a render scale (0.25 to 1) after --render-scale");
             ++i;
         } else if (arg == "--benchmark") {
             if (!has_value || !parse_int(arguments[i + 1], options.benchmark_frames) || options.benchmark_frames < 1 ||
@@ -96,7 +112,7 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             ++i;
         } else if (arg.size() > 1 && arg[0] == '-') {
             return flag_error(
-                "expected one of --screenshot, --frame, --size, --msaa, --benchmark, --skeletons, --script, --panel, --plots, --export-plot, "
+                "expected one of --screenshot, --frame, --size, --msaa, --render-scale, --benchmark, --skeletons, --script, --panel, --plots, --export-plot, "
                 "--recover, "
                 "--autosave-interval, --help; got " +
                 arg);

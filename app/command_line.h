@@ -10,9 +10,12 @@
 //   motex --script FILE.txt [--recover] [--size WxH] [FILE]  runs UI commands (app/model/script.h), headless
 // FILE is a motion or a project (.json). --recover takes over the autosave of a session that
 // did not exit cleanly; --autosave-interval S sets how often edits are autosaved (seconds).
-// Headless modes also take --msaa N (1, 2, 4 or 8 samples; default 4) and --plots (draw the
-// docked plots window, which the interactive window always shows; off by default so the 3D
-// view fills the picture).
+// --msaa N (1, 2, 4 or 8 samples; default 4) sets the 3D view's samples; --render-scale S
+// (0.25 to 1) fixes the scale the 3D view renders at (by default it drops below 1 only while
+// the view moves and frames run over budget, in the window and --benchmark; screenshots and
+// scripts render at full scale). Headless modes also take --plots (draw the docked plots
+// window, which the interactive window always shows; off by default so the 3D view fills the
+// picture).
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,7 +33,8 @@ struct AppOptions {
     int width = 1280;                       // --size, pixels; the window size when interactive
     int height = 720;
     bool size_given = false;                // --size was given (else the window opens at its remembered size)
-    int msaa_samples = 4;                   // --msaa, samples of the offscreen framebuffer
+    int msaa_samples = 4;                   // --msaa, samples of the 3D view's framebuffer
+    std::optional<float> render_scale;      // --render-scale: the 3D view's fixed scale (0.25 to 1)
     std::optional<std::string> script;      // script of UI commands: headless, then exit
     bool recover = false;                   // take over the autosave without asking
     std::optional<PanelId> panel;           // --panel: headless modes draw only this panel

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "app/headless_stage.h"
@@ -36,13 +38,25 @@ double quantile(std::vector<double>& values, double p) {
     return values[std::clamp(rank, size_t(1), values.size()) - 1];
 }
 
-// Steps one frame per render (not wall time) so every run draws the same poses. Each frame
-// is finished and resolved (what a swap does with the window's multisampled framebuffer)
-// before its wall time is taken.
+// "scale 0.5 x 97, 1 x 3": how many frames the 3D view rendered at each scale.
+std::string render_counts_text(const std::map<float, int>& counts) {
+    std::string text;
+    for (const auto& [scale, count] : counts) {
+        char part[64];
+        std::snprintf(part, sizeof part, "%s%g x %d", text.empty() ? "" : ", ", double(scale), count);
+        text += part;
+    }
+    return text.empty() ? "none" : text;
+}
+
+// Steps one frame per render (not wall time) so every run draws the same poses, and the view
+// moves every frame, as in playback: its scale is the dynamic one unless --render-scale fixed
+// it. Each frame is finished before its wall time is taken.
 int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) {
     App& app = *stage.app;
     for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     render::wait_for_gpu();
+    const std::map<float, int> settle_counts = app.viewport().render_counts();
     std::vector<double> frame_ms;
     frame_ms.reserve(size_t(frames));
     const auto start = std::chrono::steady_clock::now();
@@ -60,12 +74,16 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) 
     // how much of a frame ran in parallel, and a busy machine inflates it less.
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
+    if (!app.viewport().target_error().empty()) return fail(app.viewport().target_error());
+    std::map<float, int> counts = app.viewport().render_counts();
+    for (const auto& [scale, count] : settle_counts) counts[scale] -= count;
+    std::erase_if(counts, [](const auto& entry) { return entry.second <= 0; });
     const double p95 = quantile(frame_ms, 0.95);
-    std::printf("%d frames at %dx%d (%dx MSAA, 3D view + ImGui, %d skeleton%s) on %s: wall %.2f ms per frame (%.1f fps), "
-                "p95 %.2f ms; %.2f ms CPU per frame\n",
+    std::printf("%d frames at %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s) on %s: wall %.2f ms per frame (%.1f fps), "
+                "p95 %.2f ms; %.2f ms CPU per frame; 3D view render scale %s\n",
                 frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
                 render::gl_context_summary().c_str(), 1000.0 * seconds / frames, frames / seconds, p95,
-                1000.0 * cpu_seconds / frames);
+                1000.0 * cpu_seconds / frames, render_counts_text(counts).c_str());
     return 0;
 }
 
@@ -91,10 +109,12 @@ Result<HeadlessStage> create_headless_stage(int width, int height, int msaa_samp
     stage.window = std::move(*window);
     Result<render::SceneRenderer> renderer = render::SceneRenderer::create();
     if (!renderer) return renderer.error();
-    Result<render::OffscreenTarget> target = render::OffscreenTarget::create(width, height, msaa_samples);
+    // Single-sampled: only the 3D view is multisampled, in its own target (ImGui anti-aliases itself).
+    Result<render::OffscreenTarget> target = render::OffscreenTarget::create(width, height, 1);
     if (!target) return make_error("", target.error().message);
     stage.target.emplace(std::move(*target));
     stage.app = std::make_unique<App>(std::move(*renderer), std::move(editor));
+    stage.app->viewport().set_samples(msaa_samples);
     stage.app->sync_document(false);
     return stage;
 }
@@ -112,6 +132,7 @@ Status write_screenshot(HeadlessStage& stage, const std::string& path) {
     for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     const std::vector<std::uint8_t> pixels = stage.target->read_rgba8();
     if (!stage.app->gl_errors().empty()) return make_error("", stage.app->gl_errors());
+    if (!stage.app->viewport().target_error().empty()) return make_error("", stage.app->viewport().target_error());
     return write_png(path, pixels, stage.target->width(), stage.target->height());
 }
 
@@ -132,6 +153,8 @@ int run_headless(const AppOptions& options) {
     stage->app->show_only(options.panel);
     stage->app->show_plots(options.plots);
     stage->app->set_skeleton_copies(options.skeletons);
+    stage->app->viewport().set_fixed_scale(options.render_scale);
+    stage->app->viewport().set_dynamic_resolution(!options.screenshot);  // a screenshot is full scale
     if (options.screenshot) {
         if (Status written = write_screenshot(*stage, *options.screenshot); !written) return fail(written.error());
         std::printf("wrote %s (%dx%d, frame %d)\n", options.screenshot->c_str(), stage->target->width(),

@@ -1,6 +1,7 @@
 #pragma once
 // What the headless modes (--screenshot, --benchmark, --script) render with: a hidden window
-// that only hosts the GL context, the app, and an offscreen framebuffer of the requested size.
+// that only hosts the GL context, the app, and a single-sampled offscreen framebuffer of the
+// requested size (the 3D view draws into its own multisampled target, `msaa_samples`).
 #include <memory>
 #include <optional>
 #include <string>

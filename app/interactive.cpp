@@ -97,6 +97,9 @@ int run_interactive(const AppOptions& options) {
     App app(std::move(*renderer));
     app.allow_live_preview(true);
     app.set_skeleton_copies(options.skeletons);
+    app.viewport().set_samples(options.msaa_samples);
+    app.viewport().set_fixed_scale(options.render_scale);
+    app.viewport().set_dynamic_resolution(true);
     app.use_settings(std::move(settings), settings_path);
     app.show_panels_as_remembered();
     // A bad settings file is reported and otherwise ignored: the defaults replace it at exit.
@@ -133,8 +136,9 @@ int run_interactive(const AppOptions& options) {
                 std::fprintf(stderr, "motex: warning: autosave failed: %s\n", saved.error().to_string().c_str());
         }
         // Report each distinct GL error once instead of flooding the terminal every frame.
-        if (!app.gl_errors().empty() && app.gl_errors() != reported_gl_errors) {
-            reported_gl_errors = app.gl_errors();
+        const std::string& gl_errors = app.gl_errors().empty() ? app.viewport().target_error() : app.gl_errors();
+        if (!gl_errors.empty() && gl_errors != reported_gl_errors) {
+            reported_gl_errors = gl_errors;
             std::fprintf(stderr, "motex: warning: %s\n", reported_gl_errors.c_str());
         }
     }

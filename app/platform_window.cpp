@@ -65,7 +65,8 @@ Result<std::unique_ptr<PlatformWindow>> PlatformWindow::create(const WindowOptio
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // macOS needs it for a core context
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    // ImGui anti-aliases its own shapes; only the 3D view is multisampled, in its own target.
+    glfwWindowHint(GLFW_SAMPLES, 0);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // Windows/X11: size in logical units
     glfwWindowHint(GLFW_COCOA_RETINA_FRAMEBUFFER, GLFW_TRUE);

@@ -1,6 +1,7 @@
 #pragma once
-// The window system: GLFW window with an OpenGL 3.3 core context (4x MSAA, high-DPI aware,
-// resizable) and Dear ImGui bound to it. One per process; the only file that knows GLFW.
+// The window system: GLFW window with an OpenGL 3.3 core context (single-sampled: the 3D view
+// has its own multisampled framebuffer, render/scene_target.h; high-DPI aware, resizable) and
+// Dear ImGui bound to it. One per process; the only file that knows GLFW.
 #include <memory>
 #include <string>
 #include <vector>

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace motex::app {
@@ -15,6 +16,11 @@ constexpr float kCopySpacing = 0.9f;  // metres across the walk
 constexpr float kRowSpacing = 1.2f;   // metres along it
 // Each copy is this many frames ahead of the previous one, so they do not move in lockstep.
 constexpr int kCopyFrameStep = 13;
+// A view unchanged this long is still: a picture drawn at reduced scale is then drawn again at
+// full scale. Longer than a frame of a playing clip (so playback never counts as still) and
+// than the gaps between the mouse events of a drag.
+constexpr double kStillSeconds = 0.25;
+constexpr float kMinScale = 0.25f;
 
 void pose_at(const Document& doc, int frame, render::SkeletonPose& out) {
     const int t = std::clamp(frame, 0, doc.frame_count() - 1);
@@ -60,6 +66,7 @@ void ViewportPanel::follow(const Document& doc, int frame) {
 }
 
 void ViewportPanel::set_documents(const Document* doc, const Document* preview) {
+    ++m_documents_generation;
     // A new preview alone (every live-preview run) leaves the clip's overlays as they are. A
     // rebuilt document is allocated before the old one is freed, so it never has the old address.
     if (doc != m_overlays.clip()) m_overlays.set_clip(doc);
@@ -68,6 +75,10 @@ void ViewportPanel::set_documents(const Document* doc, const Document* preview) 
 }
 
 void ViewportPanel::set_copies(int copies) { m_copies = std::clamp(copies, 1, kMaxCopies); }
+
+void ViewportPanel::set_fixed_scale(std::optional<float> scale) {
+    m_fixed_scale = scale ? std::optional<float>(std::clamp(*scale, kMinScale, 1.0f)) : std::nullopt;
+}
 
 void ViewportPanel::add_copies(const Document& doc, int frame) {
     m_copy_poses.resize(size_t(m_copies - 1));
@@ -82,13 +93,32 @@ void ViewportPanel::add_copies(const Document& doc, int frame) {
     }
 }
 
-void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc,
-                            const Document* preview, int frame, std::span<const int> marks) {
-    if (doc == nullptr) {
-        renderer.draw(layout.viewport, m_camera, {});
-        return;
-    }
+ViewportPanel::SceneKey ViewportPanel::scene_key(const Layout& layout, const Document* doc, const Document* preview,
+                                                int frame, std::span<const int> marks) const {
+    SceneKey key;
+    key.camera_target = m_camera.target;
+    key.yaw = m_camera.yaw_degrees;
+    key.pitch = m_camera.pitch_degrees;
+    key.distance = m_camera.distance;
+    key.fov = m_camera.fov_y_degrees;
+    key.frame = frame;
+    key.doc = doc;
+    key.preview = preview;
+    key.documents_generation = m_documents_generation;
+    key.trails = m_options.trails;
+    key.contacts = m_options.contacts;
+    key.stride_marks = m_options.stride_marks;
+    key.trail_joints = m_overlays.trail_joints();
+    key.marks.assign(marks.begin(), marks.end());
+    key.copies = m_copies;
+    key.width = layout.viewport.width;
+    key.height = layout.viewport.height;
+    return key;
+}
+
+void ViewportPanel::build_characters(const Document* doc, const Document* preview, int frame, std::span<const int> marks) {
     m_characters.clear();
+    if (doc == nullptr) return;
     pose_at(*doc, frame, m_pose);
     m_characters.push_back({&m_pose, m_style});
     if (preview != nullptr && preview->frame_count() > 0) {
@@ -100,7 +130,63 @@ void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layou
     if (m_copies > 1) add_copies(*doc, frame);
     m_overlays.set_marks(marks);
     m_overlays.build_frame(frame, m_options, m_scene);
-    renderer.draw(layout.viewport, m_camera, m_characters, &m_scene);
+}
+
+std::optional<float> ViewportPanel::choose_scale(bool changed, Clock::time_point now) {
+    const bool fresh = changed || !m_has_picture;
+    if (m_fixed_scale) return fresh || m_picture_scale != *m_fixed_scale ? m_fixed_scale : std::nullopt;
+    if (!m_dynamic) return fresh || m_picture_scale != 1.0f ? std::optional<float>(1.0f) : std::nullopt;
+    if (fresh) return m_resolution.scale();
+    const bool still = std::chrono::duration<double>(now - m_last_change).count() >= kStillSeconds;
+    if (still && m_picture_scale != 1.0f) return 1.0f;
+    return std::nullopt;
+}
+
+void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, float scale,
+                                 bool with_overlays) {
+    const int width = std::max(1, int(std::lround(float(rect.width) * scale)));
+    const int height = std::max(1, int(std::lround(float(rect.height) * scale)));
+    const render::OverlayScene* overlays = with_overlays ? &m_scene : nullptr;
+    if (Status prepared = m_target.prepare(width, height, m_samples); !prepared) {
+        // No framebuffer of our own: draw straight into the frame, as before the scene target.
+        m_target_error = prepared.error().message;
+        m_has_picture = false;
+        renderer.draw(rect, m_camera, m_characters, overlays);
+        return;
+    }
+    m_target_error.clear();
+    m_target.begin();
+    renderer.draw({0, 0, width, height}, m_camera, m_characters, overlays);
+    m_target.resolve();
+    m_has_picture = true;
+    m_picture_scale = scale;
+    ++m_render_counts[scale];
+}
+
+void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc,
+                            const Document* preview, int frame, std::span<const int> marks) {
+    const Clock::time_point now = Clock::now();
+    // The time since the last display is the whole previous frame (ImGui and the swap included).
+    if (m_last_was_dynamic) m_resolution.add_frame(std::chrono::duration<double, std::milli>(now - m_last_display).count());
+    m_last_display = now;
+    m_last_was_dynamic = false;
+    const render::ViewRect& rect = layout.viewport;
+    if (rect.width <= 0 || rect.height <= 0) return;
+
+    SceneKey key = scene_key(layout, doc, preview, frame, marks);
+    const bool changed = !(key == m_last_key);
+    if (changed) {
+        m_last_change = now;
+        m_last_key = std::move(key);
+    }
+    const std::optional<float> scale = choose_scale(changed, now);
+    if (scale) {
+        build_characters(doc, preview, frame, marks);
+        render_scene(renderer, rect, *scale, doc != nullptr);
+        m_last_was_dynamic = m_dynamic && !m_fixed_scale && changed;
+        if (!m_has_picture) return;  // drawn straight into the frame
+    }
+    m_target.composite(rect);
 }
 
 void ViewportPanel::gui(const Layout& layout) {

@@ -1,8 +1,15 @@
 #pragma once
 // The 3D view: orbit camera (drag to orbit, wheel to zoom, F to frame), following the
 // root of the shown pose, drawn by render::SceneRenderer, with the overlays of
-// app/viewport_overlays.h (bone trails, footprints, stride marks) and their options.
+// app/viewport_overlays.h (bone trails, footprints, stride marks) and their options. The view
+// renders into its own multisampled render::SceneTarget, at a reduced scale while the picture
+// moves and the frames run over budget, at full scale once it is still, and not at all when
+// nothing it shows changed (the last picture is composited again).
+#include <chrono>
+#include <map>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "app/document.h"
@@ -10,7 +17,9 @@
 #include "app/viewport_overlays.h"
 #include "render/orbit_camera.h"
 #include "render/overlay_renderer.h"
+#include "render/resolution_controller.h"
 #include "render/scene_renderer.h"
+#include "render/scene_target.h"
 #include "render/world_frame.h"
 
 struct ImGuiIO;
@@ -46,9 +55,46 @@ public:
     void set_copies(int copies);
     static constexpr int kMaxCopies = 64;
 
+    // MSAA samples of the view's framebuffer (clamped to what the driver offers; 1 = none).
+    void set_samples(int samples) { m_samples = samples; }
+    // Renders at `scale` (0.25..1, clamped) always; nullopt: the dynamic scale (or full scale).
+    void set_fixed_scale(std::optional<float> scale);
+    // On (the window, --benchmark): a moving view renders at the scale the frame times allow.
+    // Off (screenshots, scripts): always full scale unless a fixed scale is set.
+    void set_dynamic_resolution(bool on) { m_dynamic = on; }
+    // How many times the view was rendered at each scale (not counting frames that reused it).
+    const std::map<float, int>& render_counts() const { return m_render_counts; }
+    // The 3D view framebuffer's last failure ("" when it works; the view then draws straight
+    // into the frame, without MSAA).
+    const std::string& target_error() const { return m_target_error; }
+
 private:
+    // Everything the picture depends on: when it is the same as at the last render, the
+    // resolved picture is composited again instead of drawn.
+    struct SceneKey {
+        glm::vec3 camera_target{0.0f};
+        float yaw = 0.0f, pitch = 0.0f, distance = 0.0f, fov = 0.0f;
+        int frame = -1;
+        const Document* doc = nullptr;
+        const Document* preview = nullptr;
+        unsigned long long documents_generation = 0;
+        bool trails = false, contacts = false, stride_marks = false;
+        std::vector<int> trail_joints;
+        std::vector<int> marks;
+        int copies = 0;
+        int width = 0, height = 0;
+        bool operator==(const SceneKey&) const = default;
+    };
+    using Clock = std::chrono::steady_clock;
+
     void options_gui(const Layout& layout);
     void add_copies(const Document& doc, int frame);
+    SceneKey scene_key(const Layout& layout, const Document* doc, const Document* preview, int frame,
+                       std::span<const int> marks) const;
+    void build_characters(const Document* doc, const Document* preview, int frame, std::span<const int> marks);
+    // The scale to render at now, or nullopt to reuse the last picture.
+    std::optional<float> choose_scale(bool changed, Clock::time_point now);
+    void render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, float scale, bool with_overlays);
 
     render::OrbitCamera m_camera;
     render::SkeletonPose m_pose;
@@ -62,6 +108,21 @@ private:
     int m_copies = 1;
     std::vector<render::SkeletonPose> m_copy_poses;
     std::vector<render::SceneCharacter> m_characters;  // reused every frame
+
+    render::SceneTarget m_target;
+    render::ResolutionController m_resolution;
+    int m_samples = 4;
+    bool m_dynamic = false;
+    std::optional<float> m_fixed_scale;
+    std::string m_target_error;
+    unsigned long long m_documents_generation = 0;  // counts set_documents calls
+    SceneKey m_last_key;
+    bool m_has_picture = false;   // the target holds the picture of m_last_key
+    float m_picture_scale = 1.0f;
+    bool m_last_was_dynamic = false;  // the previous frame rendered at the controller's scale
+    Clock::time_point m_last_display{};
+    Clock::time_point m_last_change{};
+    std::map<float, int> m_render_counts;
 };
 
 }  // namespace motex::app

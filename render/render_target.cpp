@@ -32,17 +32,24 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
     OffscreenTarget target;
     target.m_width = width;
     target.m_height = height;
-    target.m_multisampled_framebuffer = make_framebuffer();
-    glBindFramebuffer(GL_FRAMEBUFFER, target.m_multisampled_framebuffer.get());
-    target.m_color_renderbuffer = make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, target.m_color_renderbuffer.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_color_renderbuffer.get());
     target.m_depth_renderbuffer = make_renderbuffer();
-    glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
-    const GLenum multisampled_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    GLenum multisampled_status = GL_FRAMEBUFFER_COMPLETE;
+    if (samples > 1) {
+        target.m_multisampled_framebuffer = make_framebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, target.m_multisampled_framebuffer.get());
+        target.m_color_renderbuffer = make_renderbuffer();
+        glBindRenderbuffer(GL_RENDERBUFFER, target.m_color_renderbuffer.get());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, target.m_color_renderbuffer.get());
+        glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
+        multisampled_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    } else {
+        glBindRenderbuffer(GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
 
     target.m_resolved_texture = make_texture();
     glBindTexture(GL_TEXTURE_2D, target.m_resolved_texture.get());
@@ -53,6 +60,9 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
     target.m_resolved_framebuffer = make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolved_framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolved_texture.get(), 0);
+    // Single-sampled, the frame is drawn straight into the texture: there is nothing to resolve.
+    if (samples == 1)
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, target.m_depth_renderbuffer.get());
     const GLenum resolved_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
@@ -65,13 +75,14 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
 }
 
 void OffscreenTarget::begin_frame(const glm::vec3& clear_color) {
-    glBindFramebuffer(GL_FRAMEBUFFER, m_multisampled_framebuffer.get());
+    glBindFramebuffer(GL_FRAMEBUFFER, drawn_framebuffer());
     glViewport(0, 0, m_width, m_height);
     glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
 void OffscreenTarget::resolve() {
+    if (!m_multisampled_framebuffer) return;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_multisampled_framebuffer.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolved_framebuffer.get());
     glBlitFramebuffer(0, 0, m_width, m_height, 0, 0, m_width, m_height, GL_COLOR_BUFFER_BIT, GL_NEAREST);

@@ -1,6 +1,7 @@
 #pragma once
-// Where a frame is drawn: the window's own framebuffer, or an offscreen multisampled
-// framebuffer that is resolved and read back as RGBA8 (screenshots, tests, benchmarks).
+// Where a frame is drawn: the window's own framebuffer, or an offscreen framebuffer
+// (multisampled and resolved, or single-sampled and drawn straight into its texture) that is
+// read back as RGBA8 (screenshots, tests, benchmarks).
 #include <cstdint>
 #include <vector>
 
@@ -27,20 +28,25 @@ public:
     int width() const { return m_width; }
     int height() const { return m_height; }
 
-    // Binds the multisampled framebuffer for drawing, viewport = all of it, and clears it.
+    // Binds the framebuffer drawn into (the multisampled one, if any), viewport = all of it,
+    // and clears it.
     void begin_frame(const glm::vec3& clear_color);
     // Resolves the samples and returns width x height RGBA8 pixels, top row first, alpha 255.
     std::vector<std::uint8_t> read_rgba8();
     // The resolved colour as a texture (valid after read_rgba8 or resolve), e.g. for ImGui::Image.
     unsigned int color_texture() const { return m_resolved_texture.get(); }
+    // Resolves the samples into the texture (nothing to do when single-sampled).
     void resolve();
 
 private:
     OffscreenTarget() = default;
+    unsigned int drawn_framebuffer() const {
+        return m_multisampled_framebuffer ? m_multisampled_framebuffer.get() : m_resolved_framebuffer.get();
+    }
 
     int m_width = 0;
     int m_height = 0;
-    GlFramebuffer m_multisampled_framebuffer;
+    GlFramebuffer m_multisampled_framebuffer;  // empty when single-sampled
     GlRenderbuffer m_color_renderbuffer;
     GlRenderbuffer m_depth_renderbuffer;
     GlFramebuffer m_resolved_framebuffer;

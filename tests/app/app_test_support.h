@@ -1,5 +1,8 @@
 #pragma once
-// Running the app binary in the app tests, under a virtual X server when there is no display.
+// Running the app binary in the app tests, under a virtual X server when there is no display,
+// and finding the skeleton in its pictures.
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <string>
 
@@ -29,5 +32,49 @@ inline CommandResult run_app(const std::string& arguments, const std::string& en
     return run_command(app_sanitizer_environment() + environment + virtual_display_prefix() + shell_quote(MOTEX_APP_PATH) +
                        " " + arguments);
 }
+
+// The skeleton's bone orange under any of the renderer's lighting: clearly red over green
+// over blue. Nothing else on screen (greys, the steel-blue UI, the red/blue axis lines) is.
+inline bool is_bone_colour(const std::array<int, 3>& p) {
+    const int r = p[0], g = p[1], b = p[2];
+    return r >= 80 && r - b >= 60 && r >= g + 25 && g >= b + 20;
+}
+
+struct PixelRegion {
+    int x0, y0, x1, y1;  // pixels, [x0, x1) x [y0, y1), top row 0
+};
+
+struct BonePixels {
+    int count = 0;
+    double centroid_x = 0.0;  // mean pixel position (0 when there are none)
+    double centroid_y = 0.0;
+    PixelRegion box{0, 0, 0, 0};  // bounding box
+};
+
+// The bone-coloured pixels of `image` inside `region` for which `also(x, y)` holds.
+template <class Predicate>
+BonePixels count_bone_pixels(const RgbImage& image, const PixelRegion& region, Predicate also) {
+    BonePixels c;
+    for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x)
+            if (is_bone_colour(image.at(x, y)) && also(x, y)) {
+                if (c.count == 0) c.box = {x, y, x + 1, y + 1};
+                c.box = {std::min(c.box.x0, x), std::min(c.box.y0, y), std::max(c.box.x1, x + 1), std::max(c.box.y1, y + 1)};
+                ++c.count;
+                c.centroid_x += x;
+                c.centroid_y += y;
+            }
+    if (c.count > 0) {
+        c.centroid_x /= c.count;
+        c.centroid_y /= c.count;
+    }
+    return c;
+}
+
+inline BonePixels count_bone_pixels(const RgbImage& image, const PixelRegion& region) {
+    return count_bone_pixels(image, region, [](int, int) { return true; });
+}
+
+inline BonePixels count_bone_pixels(const RgbImage& image) { return count_bone_pixels(image, {0, 0, image.width, image.height}); }
 
 }  // namespace motex::test

@@ -15,43 +15,7 @@ using namespace motex::test;
 
 namespace {
 
-// The skeleton's bone orange under any of the renderer's lighting: clearly red over green
-// over blue. Nothing else on screen (greys, the steel-blue UI, the red/blue axis lines) is.
-bool is_bone_colour(const std::array<int, 3>& p) {
-    const int r = p[0], g = p[1], b = p[2];
-    return r >= 80 && r - b >= 60 && r >= g + 25 && g >= b + 20;
-}
-
-struct Region {
-    int x0, y0, x1, y1;  // pixels, [x0, x1) x [y0, y1), top row 0
-};
-
-struct ColourCount {
-    int bone = 0;
-    double centroid_x = 0.0;
-    double centroid_y = 0.0;
-    Region box{0, 0, 0, 0};  // bounding box of the bone pixels
-};
-
-ColourCount count_bone_pixels(const RgbImage& image, const Region& region) {
-    ColourCount c;
-    for (int y = region.y0; y < region.y1; ++y)
-        for (int x = region.x0; x < region.x1; ++x)
-            if (is_bone_colour(image.at(x, y))) {
-                if (c.bone == 0) c.box = {x, y, x + 1, y + 1};
-                c.box = {std::min(c.box.x0, x), std::min(c.box.y0, y), std::max(c.box.x1, x + 1), std::max(c.box.y1, y + 1)};
-                ++c.bone;
-                c.centroid_x += x;
-                c.centroid_y += y;
-            }
-    if (c.bone > 0) {
-        c.centroid_x /= c.bone;
-        c.centroid_y /= c.bone;
-    }
-    return c;
-}
-
-double mean_luma(const RgbImage& image, const Region& region) {
+double mean_luma(const RgbImage& image, const PixelRegion& region) {
     double sum = 0.0;
     for (int y = region.y0; y < region.y1; ++y)
         for (int x = region.x0; x < region.x1; ++x) {
@@ -87,15 +51,15 @@ TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view",
 
     const int view_bottom = image.height - kTimelineHeight;
     // The figure: a good cluster of bone colour around the middle of the 3D view.
-    const Region middle{image.width * 3 / 10, view_bottom / 8, image.width * 7 / 10, view_bottom * 7 / 8};
-    const ColourCount figure = count_bone_pixels(image, middle);
-    CHECK(figure.bone > 1500);
+    const PixelRegion middle{image.width * 3 / 10, view_bottom / 8, image.width * 7 / 10, view_bottom * 7 / 8};
+    const BonePixels figure = count_bone_pixels(image, middle);
+    CHECK(figure.count > 1500);
     CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.08));
     CHECK(figure.centroid_y == Approx(view_bottom / 2.0).margin(view_bottom * 0.15));
     // Nothing of it in the corners of the view or in the timeline strip.
-    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).bone == 0);
-    CHECK(count_bone_pixels(image, {image.width * 4 / 5, view_bottom * 4 / 5, image.width, view_bottom}).bone == 0);
-    CHECK(count_bone_pixels(image, {0, view_bottom, image.width, image.height}).bone == 0);
+    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).count == 0);
+    CHECK(count_bone_pixels(image, {image.width * 4 / 5, view_bottom * 4 / 5, image.width, view_bottom}).count == 0);
+    CHECK(count_bone_pixels(image, {0, view_bottom, image.width, image.height}).count == 0);
 
     // A dark-grey, not black, backdrop at the top left, and not a blank picture: the lit figure is
     // far brighter than the backdrop.
@@ -121,8 +85,8 @@ TEST_CASE("the camera follows the walker from the first frame to the last", "[ap
         const RgbImage image = load_png(png);
         REQUIRE_FALSE(image.rgb.empty());
         const int view_bottom = image.height - kTimelineHeight;
-        const ColourCount figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
-        CHECK(figure.bone > 500);
+        const BonePixels figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
+        CHECK(figure.count > 500);
         CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.1));
     }
 }
@@ -140,15 +104,15 @@ TEST_CASE("a hand-made figure stands upright at the requested size, Y-up or Z-up
     CHECK(image.width == 500);
     CHECK(image.height == 420);
     const int view_bottom = image.height - kTimelineHeight;
-    const ColourCount figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
-    CHECK(figure.bone > 300);
+    const BonePixels figure = count_bone_pixels(image, {0, 0, image.width, view_bottom});
+    CHECK(figure.count > 300);
     CHECK(figure.centroid_x == Approx(image.width / 2.0).margin(image.width * 0.1));
     // Standing, seen from the side, it is much taller than wide (lying on the ground it would not be),
     // and framed to fill a good part of the view's height.
     const int box_width = figure.box.x1 - figure.box.x0, box_height = figure.box.y1 - figure.box.y0;
     CHECK(box_height > 1.5 * box_width);
     CHECK(box_height > view_bottom / 3);
-    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).bone == 0);
+    CHECK(count_bone_pixels(image, {0, 0, image.width / 5, image.height / 5}).count == 0);
 }
 
 TEST_CASE("bad input exits with a message and writes no picture", "[app][screenshot][invalid]") {

@@ -18,9 +18,6 @@ namespace {
 
 const std::string kWalk = mocap("cmu-bvh/motion-viewer/07_05.bvh");
 
-// The bones' orange under any of the renderer's lighting (as in test_viewport_overlays).
-bool is_bone(const std::array<int, 3>& p) { return p[0] >= 80 && p[0] - p[2] >= 60 && p[0] >= p[1] + 25 && p[1] >= p[2] + 20; }
-
 RgbImage screenshot(const std::string& dir, int skeletons) {
     const std::string png = dir + "/k" + std::to_string(skeletons) + ".png";
     const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 640x400 --panel viewport --skeletons " +
@@ -33,32 +30,9 @@ RgbImage screenshot(const std::string& dir, int skeletons) {
     return image;
 }
 
-struct Added {
-    int count = 0;  // pixels that are bone with K copies and were not with K - 1
-    double mean_x = 0.0, mean_y = 0.0;
-};
-
-Added bone_pixels_added(const RgbImage& before, const RgbImage& after) {
-    Added a;
-    for (int y = 0; y < after.height; ++y)
-        for (int x = 0; x < after.width; ++x)
-            if (is_bone(after.at(x, y)) && !is_bone(before.at(x, y))) {
-                ++a.count;
-                a.mean_x += x;
-                a.mean_y += y;
-            }
-    if (a.count > 0) {
-        a.mean_x /= a.count;
-        a.mean_y /= a.count;
-    }
-    return a;
-}
-
-int bone_pixel_count(const RgbImage& image) {
-    int n = 0;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) n += is_bone(image.at(x, y)) ? 1 : 0;
-    return n;
+// The bone pixels that copy K adds: bone with K copies and not with K - 1.
+BonePixels bone_pixels_added(const RgbImage& before, const RgbImage& after) {
+    return count_bone_pixels(after, {0, 0, after.width, after.height}, [&](int x, int y) { return !is_bone_colour(before.at(x, y)); });
 }
 
 }  // namespace
@@ -70,14 +44,14 @@ TEST_CASE("each copy of --skeletons K adds its own figure in its own place", "[a
     std::vector<RgbImage> images;
     for (const int k : counts) images.push_back(screenshot(dir, k));
 
-    const int one = bone_pixel_count(images[0]);
+    const int one = count_bone_pixels(images[0]).count;
     INFO("bone pixels of one skeleton: " << one);
     REQUIRE(one > 2000);  // the clip itself shows at this size
 
-    std::vector<Added> added;
+    std::vector<BonePixels> added;
     for (size_t i = 1; i < counts.size(); ++i) {
-        const Added a = bone_pixels_added(images[i - 1], images[i]);
-        INFO("copy " << counts[i] << " adds " << a.count << " bone pixels around (" << a.mean_x << ", " << a.mean_y << ")");
+        const BonePixels a = bone_pixels_added(images[i - 1], images[i]);
+        INFO("copy " << counts[i] << " adds " << a.count << " bone pixels around (" << a.centroid_x << ", " << a.centroid_y << ")");
         // A copy stands at most a few metres farther than the clip: at least a tenth of its pixels.
         CHECK(a.count > one / 10);
         added.push_back(a);
@@ -86,12 +60,12 @@ TEST_CASE("each copy of --skeletons K adds its own figure in its own place", "[a
     // Each copy stands somewhere else: the centres of what they add are tens of pixels apart.
     for (size_t i = 0; i < added.size(); ++i)
         for (size_t j = i + 1; j < added.size(); ++j) {
-            const double distance = std::hypot(added[i].mean_x - added[j].mean_x, added[i].mean_y - added[j].mean_y);
+            const double distance = std::hypot(added[i].centroid_x - added[j].centroid_x, added[i].centroid_y - added[j].centroid_y);
             INFO("copies " << i + 2 << " and " << j + 2 << " add pixels " << distance << " px apart");
             CHECK(distance > 20.0);
         }
     // Six together show clearly more orange than four (the second row is not hidden).
-    CHECK(bone_pixel_count(images.back()) > bone_pixel_count(images[3]) + one / 4);
+    CHECK(count_bone_pixels(images.back()).count > count_bone_pixels(images[3]).count + one / 4);
 }
 
 TEST_CASE("--skeletons also opens the interactive window with K copies, and bad counts are refused", "[app][viewport][skeletons][invalid]") {

@@ -31,6 +31,18 @@ GlTexture make_texture() { return generated<GlTexture, glGenTextures>(); }
 GlFramebuffer make_framebuffer() { return generated<GlFramebuffer, glGenFramebuffers>(); }
 GlRenderbuffer make_renderbuffer() { return generated<GlRenderbuffer, glGenRenderbuffers>(); }
 
+GlTexture make_render_texture(int internal_format, int width, int height, unsigned int format, unsigned int type) {
+    GlTexture texture = make_texture();
+    glBindTexture(GL_TEXTURE_2D, texture.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width, height, 0, format, type, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return texture;
+}
+
 void upload_array_buffer(const GlBuffer& buffer, std::size_t& capacity_bytes, const void* data, std::size_t bytes) {
     glBindBuffer(GL_ARRAY_BUFFER, buffer.get());
     if (bytes > capacity_bytes) {

@@ -58,6 +58,10 @@ GlVertexArray make_vertex_array();
 GlTexture make_texture();
 GlFramebuffer make_framebuffer();
 GlRenderbuffer make_renderbuffer();
+// A width x height 2D texture with storage of `internal_format` (no pixels given), linear
+// filtering and clamped edges: what a pass renders into and a later one samples. Leaves no
+// texture bound.
+GlTexture make_render_texture(int internal_format, int width, int height, unsigned int format, unsigned int type);
 
 // Binds `buffer` as GL_ARRAY_BUFFER and copies `bytes` of `data` into its start. Its storage
 // (`capacity_bytes`, 0 for a new buffer) is re-allocated only when too small, to twice the

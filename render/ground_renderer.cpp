@@ -46,14 +46,7 @@ Result<GroundRenderer> GroundRenderer::create() {
     glBindVertexArray(0);
 
     // 16-bit float so a hundred faint blobs multiplied together do not band.
-    renderer.m_shadow_texture = make_texture();
-    glBindTexture(GL_TEXTURE_2D, renderer.m_shadow_texture.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R16F, kShadowTextureSide, kShadowTextureSide, 0, GL_RED, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    renderer.m_shadow_texture = make_render_texture(GL_R16F, kShadowTextureSide, kShadowTextureSide, GL_RED, GL_FLOAT);
     GLint previous_framebuffer = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
     renderer.m_shadow_framebuffer = make_framebuffer();

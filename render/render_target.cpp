@@ -51,12 +51,7 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
     }
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
 
-    target.m_resolved_texture = make_texture();
-    glBindTexture(GL_TEXTURE_2D, target.m_resolved_texture.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    target.m_resolved_texture = make_render_texture(GL_RGBA8, width, height, GL_RGBA, GL_UNSIGNED_BYTE);
     target.m_resolved_framebuffer = make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, target.m_resolved_framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.m_resolved_texture.get(), 0);

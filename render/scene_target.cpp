@@ -51,14 +51,7 @@ Status SceneTarget::prepare(int width, int height, int samples) {
     }
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
 
-    m_resolved_texture = make_texture();
-    glBindTexture(GL_TEXTURE_2D, m_resolved_texture.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glBindTexture(GL_TEXTURE_2D, 0);
+    m_resolved_texture = make_render_texture(GL_RGBA8, width, height, GL_RGBA, GL_UNSIGNED_BYTE);
     m_resolved_framebuffer = make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, m_resolved_framebuffer.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_resolved_texture.get(), 0);

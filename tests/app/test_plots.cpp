@@ -92,6 +92,24 @@ CommandResult run_script(const std::string& dir, const std::string& lines, const
 
 std::string quoted(const std::string& path) { return "\"" + path + "\""; }
 
+struct BeforeAndAfter {
+    RgbImage before, after;
+};
+
+// Opens the walk, runs the `settings` lines, and screenshots the window (`flags`: panel, size)
+// before and after a synthesis.
+BeforeAndAfter screenshots_around_synthesis(const std::string& dir, const std::string& settings, const std::string& flags) {
+    const CommandResult r = run_script(dir,
+                                       "open " + quoted(kWalk) + "\n" + settings +
+                                           "screenshot " + quoted(dir + "/before.png") + "\n"
+                                           "synthesize\n"
+                                           "screenshot " + quoted(dir + "/after.png") + "\n",
+                                       flags);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    return {load_png(dir + "/before.png"), load_png(dir + "/after.png")};
+}
+
 }  // namespace
 
 TEST_CASE("the correlation heatmap of CMU 07_05 shows the engine's rho in each cell", "[app][plots]") {
@@ -198,18 +216,9 @@ TEST_CASE("the frame image panel shows core's frame image, one column per channe
 }
 
 TEST_CASE("the provenance view colours a patch synthesis by where each sample came from", "[app][plots]") {
-    const std::string dir = scratch_dir("app-plots-provenance");
-    const CommandResult r = run_script(dir,
-                                       "open " + quoted(kWalk) + "\n"
-                                       "set method patch\n"
-                                       "set frames 600\n"
-                                       "screenshot " + quoted(dir + "/before.png") + "\n"
-                                       "synthesize\n"
-                                       "screenshot " + quoted(dir + "/after.png") + "\n",
-                                       "--panel provenance --size 800x600");
-    INFO(r.out << r.err);
-    REQUIRE(r.exit_code == 0);
-    const RgbImage before = load_png(dir + "/before.png"), after = load_png(dir + "/after.png");
+    const auto [before, after] = screenshots_around_synthesis(scratch_dir("app-plots-provenance"),
+                                                              "set method patch\nset frames 600\n",
+                                                              "--panel provenance --size 800x600");
     REQUIRE(after.width == 800);
     REQUIRE(before.width == 800);
     // Before: a line of grey text. After: colour over most of the window.
@@ -222,17 +231,8 @@ TEST_CASE("the provenance view colours a patch synthesis by where each sample ca
 }
 
 TEST_CASE("the metrics panel shows the input's and, after a synthesis, the output's metrics", "[app][plots]") {
-    const std::string dir = scratch_dir("app-plots-metrics");
-    const CommandResult r = run_script(dir,
-                                       "open " + quoted(kWalk) + "\n"
-                                       "set frames 600\n"
-                                       "screenshot " + quoted(dir + "/before.png") + "\n"
-                                       "synthesize\n"
-                                       "screenshot " + quoted(dir + "/after.png") + "\n",
-                                       "--panel metrics --size 900x500");
-    INFO(r.out << r.err);
-    REQUIRE(r.exit_code == 0);
-    const RgbImage before = load_png(dir + "/before.png"), after = load_png(dir + "/after.png");
+    const auto [before, after] =
+        screenshots_around_synthesis(scratch_dir("app-plots-metrics"), "set frames 600\n", "--panel metrics --size 900x500");
     REQUIRE(after.width == 900);
     // Three equal table columns: the metric names, the input, the output.
     const int input_before = count_pixels(before, 300, 20, 600, 330, light_text);

@@ -93,6 +93,10 @@ struct FastPixelSearch::Part {
     std::vector<int> lowest_candidate;  // per target: where (-1: none)
     std::vector<std::vector<std::pair<int, float>>> near;  // per target: (candidate, fast D) near the best
     long long rows_kept = 0;     // rows that went through every stage this frame
+    // Per four of targets (make_groups), this frame: its targets not settled, and their highest bound.
+    std::vector<std::array<int, 4>> group_live;
+    std::vector<int> group_count;
+    std::vector<float> group_bound;
 };
 
 namespace {
@@ -334,6 +338,10 @@ void FastPixelSearch::make_groups() {
         m_groups.push_back(group);
     }
     while (m_groups.size() % 4 != 0) m_groups.push_back({-1, -1, -1, -1});  // the stage sums fours of fours
+    m_group_of.assign(static_cast<std::size_t>(targets), -1);
+    for (std::size_t g = 0; g < m_groups.size(); ++g)
+        for (int member : m_groups[g])
+            if (member >= 0) m_group_of[static_cast<std::size_t>(member)] = static_cast<int>(g);
     m_group_wt.setZero(first, static_cast<Eigen::Index>(m_groups.size()));
     for (std::size_t g = 0; g < m_groups.size(); ++g) {
         if (m_groups[g][0] < 0) continue;
@@ -363,6 +371,9 @@ void FastPixelSearch::make_parts() {
         part->lowest.resize(static_cast<std::size_t>(targets));
         part->lowest_candidate.assign(static_cast<std::size_t>(targets), -1);
         part->near.resize(static_cast<std::size_t>(targets));
+        part->group_live.resize(m_groups.size());
+        part->group_count.assign(m_groups.size(), 0);
+        part->group_bound.assign(m_groups.size(), -kInfinity);
         m_parts.push_back(std::move(part));
     }
     if (parts > 1) {
@@ -484,6 +495,20 @@ void FastPixelSearch::start_part(Part& part) const {
             set_bounds(part, xi, m_upper[xi], kInfinity);
         }
     }
+    for (std::size_t g = 0; g < m_groups.size(); ++g) {
+        part.group_count[g] = 0;
+        for (int xi : m_groups[g])
+            if (xi >= 0 && m_settled[static_cast<std::size_t>(xi)] < 0) part.group_live[g][part.group_count[g]++] = xi;
+        refresh_group_bound(part, static_cast<int>(g));
+    }
+}
+
+void FastPixelSearch::refresh_group_bound(Part& part, int g) const {
+    const auto gi = static_cast<std::size_t>(g);
+    float bound = -kInfinity;
+    for (int i = 0; i < part.group_count[gi]; ++i)
+        bound = std::max(bound, part.bound[static_cast<std::size_t>(part.group_live[gi][i])]);
+    part.group_bound[gi] = bound;
 }
 
 // A row whose partial sum exceeds (1 + epsilon) times an upper bound of the best, margins
@@ -561,17 +586,12 @@ bool FastPixelSearch::first_stage_by_groups(Part& part, const Block& b) const {
 // One four of the first stage, given its least-weight sums (see first_stage_by_groups): its
 // targets not settled are summed and kept when some row is at or below their own bound.
 void FastPixelSearch::add_alive_of_group(Part& part, const Block& b, int g, const float* least) const {
-    int live[4];
-    int count = 0;
-    float bound = -kInfinity;
-    for (int xi : m_groups[static_cast<std::size_t>(g)])
-        if (xi >= 0 && m_settled[static_cast<std::size_t>(xi)] < 0) {
-            live[count++] = xi;
-            bound = std::max(bound, part.bound[static_cast<std::size_t>(xi)]);
-        }
+    const auto gi = static_cast<std::size_t>(g);
+    const int count = part.group_count[gi];
+    const int* live = part.group_live[gi].data();
     if (count == 0) return;
     // Lanes past a short block's end are 0 here: only the block's rows count.
-    if ((rows_at_or_below(least, bound) & row_bits(0, b.length)) == 0) return;
+    if ((rows_at_or_below(least, part.group_bound[gi]) & row_bits(0, b.length)) == 0) return;
     accumulate_targets(part, live, count, 0, m_stage_end.front(), true);
     for (int i = 0; i < count; ++i) {
         float* l = part.L.col(live[i]).data();
@@ -696,6 +716,7 @@ void FastPixelSearch::collect_block(Part& part, const Block& b) const {
             const float lowest = part.lowest[xi];
             const double upper = std::min(m_upper[xi], static_cast<double>(lowest) + margin_of(m_target_column[xi]));
             set_bounds(part, xi, upper, lowest);
+            if (!m_groups.empty()) refresh_group_bound(part, m_group_of[xi]);
         }
     }
 }

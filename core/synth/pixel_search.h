@@ -125,6 +125,7 @@ private:
     bool cascade_block(Part& part, const Block& b) const;
     bool first_stage_by_groups(Part& part, const Block& b) const;
     void add_alive_of_group(Part& part, const Block& b, int g, const float* least) const;
+    void refresh_group_bound(Part& part, int g) const;
     void accumulate_targets(Part& part, const int* targets, int count, int first, int last, bool first_stage) const;
     void block_distances(Part& part, const Block& b, int first, int last) const;
     void block_accumulate(Part& part, int first, int last, bool first_stage) const;
@@ -158,6 +159,7 @@ private:
     // targets' sums: above the highest of their bounds, the stage skips all four.
     std::vector<std::array<int, 4>> m_groups;  // target indices, -1 past the last
     Eigen::MatrixXf m_group_wt;                // first-stage channel slots x groups
+    std::vector<int> m_group_of;               // target index -> its four
     Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
     std::vector<int> m_probe;                  // this frame's probed candidates
     std::vector<double> m_upper;               // per target: an upper bound of the exact best

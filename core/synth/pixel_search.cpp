@@ -525,7 +525,7 @@ void FastPixelSearch::set_bounds(Part& part, std::size_t xi, double upper, float
 // The stages on one block; false as soon as no target can pick any of its rows.
 bool FastPixelSearch::cascade_block(Part& part, const Block& b) const {
     const int stages = static_cast<int>(m_stage_end.size());
-    part.alive = part.searched;
+    if (m_groups.empty()) part.alive = part.searched;  // else the first stage by fours lists them
     for (int s = 0; s < stages; ++s) {
         const int first = s == 0 ? 0 : m_stage_end[static_cast<std::size_t>(s - 1)];
         const int last = m_stage_end[static_cast<std::size_t>(s)];

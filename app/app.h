@@ -121,6 +121,8 @@ public:
 
     // GL errors of the last display() (empty when clean).
     const std::string& gl_errors() const { return m_renderer.gl_errors(); }
+    // Triangles of the skeletons the 3D view last rendered.
+    long skeleton_triangles() const { return m_renderer.skeleton_triangles(); }
 
 private:
     struct ShownClip {

@@ -45,6 +45,7 @@ std::string usage_text() {
            "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--render-scale S] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
            "       motex --benchmark N [--size WxH] [--msaa N] [--render-scale S] [--skeletons K] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
+           "       motex --play-for S [--size WxH] [--msaa N] [--render-scale S] [--skeletons K] [FILE]\n"
            "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
            "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
            "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
@@ -52,7 +53,9 @@ std::string usage_text() {
            "--skeletons K draws the clip K times side by side (1 to 64), to load and time frames.\n"
            "--msaa N sets the 3D view's MSAA samples (1 to 8, default 4); --render-scale S (0.25 to 1)\n"
            "renders the 3D view at that scale always (default: below 1 only while it moves and\n"
-           "frames run over budget; screenshots at full scale).\n";
+           "frames run over budget; screenshots at full scale).\n"
+           "--play-for S plays the clip in the window for S seconds, prints its frame times and\n"
+           "exits without saving settings.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {
@@ -106,6 +109,12 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             options.export_plot = arguments[++i];
         } else if (arg == "--recover") {
             options.recover = true;
+        } else if (arg == "--play-for") {
+            double seconds = 0.0;
+            if (!has_value || !parse_seconds(arguments[i + 1], seconds) || seconds <= 0.0)
+                return flag_error("expected seconds (above 0, up to 3600) after --play-for");
+            options.play_for = seconds;
+            ++i;
         } else if (arg == "--autosave-interval") {
             if (!has_value || !parse_seconds(arguments[i + 1], options.autosave_interval))
                 return flag_error("expected seconds (0 to 3600) after --autosave-interval");
@@ -114,7 +123,7 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             return flag_error(
                 "expected one of --screenshot, --frame, --size, --msaa, --render-scale, --benchmark, --skeletons, --script, --panel, --plots, --export-plot, "
                 "--recover, "
-                "--autosave-interval, --help; got " +
+                "--autosave-interval, --play-for, --help; got " +
                 arg);
         } else if (options.file.empty()) {
             options.file = arg;
@@ -124,6 +133,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
     }
     if (int(options.screenshot.has_value()) + int(options.benchmark_frames > 0) + int(options.script.has_value()) > 1)
         return flag_error("expected one of --screenshot, --benchmark and --script, not several");
+    if (options.play_for && (options.headless() || options.script))
+        return flag_error("expected --play-for without --screenshot, --benchmark and --script (it measures the window)");
     if (options.export_plot && (!options.panel || !options.screenshot))
         return flag_error("expected --export-plot with --screenshot and --panel");
     return options;

@@ -8,6 +8,9 @@
 //   motex --benchmark N [--size WxH] [--skeletons K] [FILE]  N frames offscreen, prints ms per frame;
 //                                                       --skeletons draws the clip K times (a load)
 //   motex --script FILE.txt [--recover] [--size WxH] [FILE]  runs UI commands (app/model/script.h), headless
+//   motex --play-for S [--size WxH] [--skeletons K] [FILE]  the window plays the clip for S seconds,
+//                                                       prints its frame times and exits, leaving
+//                                                       settings, recent files and autosave alone
 // FILE is a motion or a project (.json). --recover takes over the autosave of a session that
 // did not exit cleanly; --autosave-interval S sets how often edits are autosaved (seconds).
 // --msaa N (1, 2, 4 or 8 samples; default 4) sets the 3D view's samples; --render-scale S
@@ -42,6 +45,7 @@ struct AppOptions {
     bool plots = false;                     // --plots: headless modes also draw the docked plots window
     int skeletons = 1;                      // --skeletons K: the 3D view draws the clip K times (1 to 64), every mode
     double autosave_interval = 3.0;         // seconds between autosaves while editing
+    std::optional<double> play_for;         // --play-for S: the window measures S seconds of playback
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }
 };

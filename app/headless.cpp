@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/frame_stats.h"
 #include "app/headless_stage.h"
 #include "core/io/png.h"
 #include "app/runners.h"
@@ -30,25 +31,6 @@ int fail(const Error& error) {
     return 1;
 }
 
-// The p-th quantile (0..1) of `values` (sorted in place; nearest rank).
-double quantile(std::vector<double>& values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t rank = size_t(std::ceil(p * double(values.size())));
-    return values[std::clamp(rank, size_t(1), values.size()) - 1];
-}
-
-// "scale 0.5 x 97, 1 x 3": how many frames the 3D view rendered at each scale.
-std::string render_counts_text(const std::map<float, int>& counts) {
-    std::string text;
-    for (const auto& [scale, count] : counts) {
-        char part[64];
-        std::snprintf(part, sizeof part, "%s%g x %d", text.empty() ? "" : ", ", double(scale), count);
-        text += part;
-    }
-    return text.empty() ? "none" : text;
-}
-
 // Steps one frame per render (not wall time) so every run draws the same poses, and the view
 // moves every frame, as in playback: its scale is the dynamic one unless --render-scale fixed
 // it. Each frame is finished before its wall time is taken.
@@ -56,10 +38,8 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) 
     App& app = *stage.app;
     for (int i = 0; i < kSettleFrames; ++i) render_frame(stage, 0.0);
     render::wait_for_gpu();
-    const std::map<float, int> settle_counts = app.viewport().render_counts();
-    std::vector<double> frame_ms;
-    frame_ms.reserve(size_t(frames));
-    const auto start = std::chrono::steady_clock::now();
+    const std::map<render::RenderQuality, int> settle_counts = app.viewport().render_counts();
+    FrameLog log;
     const std::clock_t cpu_start = std::clock();
     for (int i = 0; i < frames; ++i) {
         const auto frame_start = std::chrono::steady_clock::now();
@@ -67,23 +47,20 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) 
         render_frame(stage, 0.0);
         stage.target->resolve();
         render::wait_for_gpu();
-        frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count());
+        log.add(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count(),
+                app.viewport().picture_quality());
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // CPU time over all threads (llvmpipe rasterizes on its own): with the wall time it shows
     // how much of a frame ran in parallel, and a busy machine inflates it less.
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
     if (!app.viewport().target_error().empty()) return fail(app.viewport().target_error());
-    std::map<float, int> counts = app.viewport().render_counts();
-    for (const auto& [scale, count] : settle_counts) counts[scale] -= count;
-    std::erase_if(counts, [](const auto& entry) { return entry.second <= 0; });
-    const double p95 = quantile(frame_ms, 0.95);
-    std::printf("%d frames at %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s) on %s: wall %.2f ms per frame (%.1f fps), "
-                "p95 %.2f ms; %.2f ms CPU per frame; 3D view render scale %s\n",
+    std::printf("%d frames at %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s) on %s: %s; %.2f ms CPU per frame; "
+                "3D view render scale %s; %ld skeleton triangles in the last frame\n",
                 frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
-                render::gl_context_summary().c_str(), 1000.0 * seconds / frames, frames / seconds, p95,
-                1000.0 * cpu_seconds / frames, render_counts_text(counts).c_str());
+                render::gl_context_summary().c_str(), log.summary().c_str(), 1000.0 * cpu_seconds / frames,
+                render_counts_text(counts_since(settle_counts, app.viewport().render_counts())).c_str(),
+                app.skeleton_triangles());
     return 0;
 }
 

@@ -2,14 +2,17 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "app/app.h"
+#include "app/frame_stats.h"
 #include "app/model/app_settings.h"
 #include "app/model/autosave.h"
 #include "app/platform_window.h"
 #include "app/runners.h"
 #include "core/io/atomic_file.h"
 #include "core/io/text_scanner.h"
+#include "render/gl_check.h"
 #include "render/render_target.h"
 
 namespace motex::app {
@@ -100,7 +103,9 @@ int run_interactive(const AppOptions& options) {
     app.viewport().set_samples(options.msaa_samples);
     app.viewport().set_fixed_scale(options.render_scale);
     app.viewport().set_dynamic_resolution(true);
-    app.use_settings(std::move(settings), settings_path);
+    // A measurement leaves the user's session alone: no recovery question, nothing saved.
+    const bool measuring = options.play_for.has_value();
+    app.use_settings(std::move(settings), measuring ? std::string() : settings_path);
     app.show_panels_as_remembered();
     // A bad settings file is reported and otherwise ignored: the defaults replace it at exit.
     if (!loaded_settings) app.report_error("Could not read the settings", loaded_settings.error());
@@ -109,7 +114,11 @@ int run_interactive(const AppOptions& options) {
     const Status opened = options.file.empty() ? app.open(motion_path(options), true) : app.open_from_ui(options.file);
     if (opened) app.editor().start_clean();
     Autosave autosave(default_autosave_path(), options.autosave_interval);
-    check_for_recovery(app, autosave, options.recover);
+    if (!measuring) check_for_recovery(app, autosave, options.recover);
+    if (measuring) app.playback().set_playing(true);
+    FrameLog frame_log;
+    const std::map<render::RenderQuality, int> counts_at_start = app.viewport().render_counts();
+    const double measure_start = (*window)->time_seconds();
 
     const glm::vec3 clear(0.12f, 0.125f, 0.133f);
     double last = (*window)->time_seconds();
@@ -118,6 +127,8 @@ int run_interactive(const AppOptions& options) {
         (*window)->poll_events();
         if (std::vector<std::string> dropped = (*window)->take_dropped_paths(); !dropped.empty()) (void)app.open_dropped(dropped);
         const double now = (*window)->time_seconds();
+        if (measuring && last > measure_start) frame_log.add(1000.0 * (now - last), app.viewport().picture_quality());
+        if (measuring && now - measure_start >= *options.play_for) break;
         const Layout layout = (*window)->begin_gui_frame();
         app.update(now - last);
         last = now;
@@ -126,10 +137,10 @@ int run_interactive(const AppOptions& options) {
         app.gui(layout);
         (*window)->render_gui();
         (*window)->swap_buffers();
-        layout_file.save_if_changed();
+        if (!measuring) layout_file.save_if_changed();
         if (const std::string wanted = app.window_title(); wanted != title) (*window)->set_title(title = wanted);
         // Not while the recovery question is open: writing now would overwrite what it offers.
-        if (!app.recovery_pending()) {
+        if (!app.recovery_pending() && !measuring) {
             const Editor& editor = app.editor();
             if (Status saved = autosave.update(editor.state(), editor.revision(), editor.is_clean(), editor.project_path(), now);
                 !saved)
@@ -141,6 +152,15 @@ int run_interactive(const AppOptions& options) {
             reported_gl_errors = gl_errors;
             std::fprintf(stderr, "motex: warning: %s\n", reported_gl_errors.c_str());
         }
+    }
+    if (measuring) {
+        const WindowPlacement placement = placement_of(**window);
+        std::printf("%d frames in the window, %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s, the swap included) on %s: %s; "
+                    "3D view render scale %s\n",
+                    frame_log.frames(), placement.width, placement.height, options.msaa_samples, options.skeletons,
+                    options.skeletons == 1 ? "" : "s", render::gl_context_summary().c_str(), frame_log.summary().c_str(),
+                    render_counts_text(counts_since(counts_at_start, app.viewport().render_counts())).c_str());
+        return 0;
     }
     // A clean exit. The popup's Discard already removed an offered autosave; one the user never
     // answered (window closed) stays for the next start.

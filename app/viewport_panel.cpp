@@ -132,22 +132,25 @@ void ViewportPanel::build_characters(const Document* doc, const Document* previe
     m_overlays.build_frame(frame, m_options, m_scene);
 }
 
-std::optional<float> ViewportPanel::choose_scale(bool changed, Clock::time_point now) {
+std::optional<render::RenderQuality> ViewportPanel::choose_quality(bool changed, Clock::time_point now) {
     const bool fresh = changed || !m_has_picture;
-    if (m_fixed_scale) return fresh || m_picture_scale != *m_fixed_scale ? m_fixed_scale : std::nullopt;
-    if (!m_dynamic) return fresh || m_picture_scale != 1.0f ? std::optional<float>(1.0f) : std::nullopt;
-    if (fresh) return m_resolution.scale();
+    const auto unless_drawn = [&](render::RenderQuality wanted) {
+        return fresh || m_picture_quality != wanted ? std::optional(wanted) : std::nullopt;
+    };
+    if (m_fixed_scale) return unless_drawn({*m_fixed_scale, true});
+    if (!m_dynamic) return unless_drawn({});
+    if (fresh) return m_resolution.quality();
     const bool still = std::chrono::duration<double>(now - m_last_change).count() >= kStillSeconds;
-    if (still && m_picture_scale != 1.0f) return 1.0f;
+    if (still && !m_picture_quality.full()) return render::RenderQuality{};
     return std::nullopt;
 }
 
-void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, float scale,
+void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, render::RenderQuality quality,
                                  bool with_overlays) {
-    const int width = std::max(1, int(std::lround(float(rect.width) * scale)));
-    const int height = std::max(1, int(std::lround(float(rect.height) * scale)));
+    const int width = std::max(1, int(std::lround(float(rect.width) * quality.scale)));
+    const int height = std::max(1, int(std::lround(float(rect.height) * quality.scale)));
     const render::OverlayScene* overlays = with_overlays ? &m_scene : nullptr;
-    if (Status prepared = m_target.prepare(width, height, m_samples); !prepared) {
+    if (Status prepared = m_target.prepare(width, height, quality.multisampled ? m_samples : 1); !prepared) {
         // No framebuffer of our own: draw straight into the frame, as before the scene target.
         m_target_error = prepared.error().message;
         m_has_picture = false;
@@ -159,8 +162,8 @@ void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::
     renderer.draw({0, 0, width, height}, m_camera, m_characters, overlays);
     m_target.resolve();
     m_has_picture = true;
-    m_picture_scale = scale;
-    ++m_render_counts[scale];
+    m_picture_quality = quality;
+    ++m_render_counts[quality];
 }
 
 void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layout, const Document* doc,
@@ -179,10 +182,10 @@ void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layou
         m_last_change = now;
         m_last_key = std::move(key);
     }
-    const std::optional<float> scale = choose_scale(changed, now);
-    if (scale) {
+    const std::optional<render::RenderQuality> quality = choose_quality(changed, now);
+    if (quality) {
         build_characters(doc, preview, frame, marks);
-        render_scene(renderer, rect, *scale, doc != nullptr);
+        render_scene(renderer, rect, *quality, doc != nullptr);
         m_last_was_dynamic = m_dynamic && !m_fixed_scale && changed;
         if (!m_has_picture) return;  // drawn straight into the frame
     }

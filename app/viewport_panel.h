@@ -2,8 +2,9 @@
 // The 3D view: orbit camera (drag to orbit, wheel to zoom, F to frame), following the
 // root of the shown pose, drawn by render::SceneRenderer, with the overlays of
 // app/viewport_overlays.h (bone trails, footprints, stride marks) and their options. The view
-// renders into its own multisampled render::SceneTarget, at a reduced scale while the picture
-// moves and the frames run over budget, at full scale once it is still, and not at all when
+// renders into its own multisampled render::SceneTarget, at a reduced scale (and at last
+// without MSAA) while the picture moves and the frames run over budget, at full quality once
+// it is still, and not at all when
 // nothing it shows changed (the last picture is composited again).
 #include <chrono>
 #include <map>
@@ -62,8 +63,10 @@ public:
     // On (the window, --benchmark): a moving view renders at the scale the frame times allow.
     // Off (screenshots, scripts): always full scale unless a fixed scale is set.
     void set_dynamic_resolution(bool on) { m_dynamic = on; }
-    // How many times the view was rendered at each scale (not counting frames that reused it).
-    const std::map<float, int>& render_counts() const { return m_render_counts; }
+    // How the last picture of the view was rendered (full quality before the first).
+    const render::RenderQuality& picture_quality() const { return m_picture_quality; }
+    // How many times the view was rendered at each quality (not counting frames that reused it).
+    const std::map<render::RenderQuality, int>& render_counts() const { return m_render_counts; }
     // The 3D view framebuffer's last failure ("" when it works; the view then draws straight
     // into the frame, without MSAA).
     const std::string& target_error() const { return m_target_error; }
@@ -92,9 +95,10 @@ private:
     SceneKey scene_key(const Layout& layout, const Document* doc, const Document* preview, int frame,
                        std::span<const int> marks) const;
     void build_characters(const Document* doc, const Document* preview, int frame, std::span<const int> marks);
-    // The scale to render at now, or nullopt to reuse the last picture.
-    std::optional<float> choose_scale(bool changed, Clock::time_point now);
-    void render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, float scale, bool with_overlays);
+    // How to render now, or nullopt to reuse the last picture.
+    std::optional<render::RenderQuality> choose_quality(bool changed, Clock::time_point now);
+    void render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, render::RenderQuality quality,
+                      bool with_overlays);
 
     render::OrbitCamera m_camera;
     render::SkeletonPose m_pose;
@@ -118,11 +122,11 @@ private:
     unsigned long long m_documents_generation = 0;  // counts set_documents calls
     SceneKey m_last_key;
     bool m_has_picture = false;   // the target holds the picture of m_last_key
-    float m_picture_scale = 1.0f;
+    render::RenderQuality m_picture_quality;
     bool m_last_was_dynamic = false;  // the previous frame rendered at the controller's scale
     Clock::time_point m_last_display{};
     Clock::time_point m_last_change{};
-    std::map<float, int> m_render_counts;
+    std::map<render::RenderQuality, int> m_render_counts;
 };
 
 }  // namespace motex::app

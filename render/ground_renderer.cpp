@@ -90,6 +90,7 @@ void GroundRenderer::draw_ground(const CameraMatrices& camera, const glm::vec3& 
     m_ground.set("u_minor_color", style.minor_line);
     m_ground.set("u_major_color", style.major_line);
     m_ground.set("u_shadow_rect", m_shadow_rect);
+    m_ground.set("u_shadow_extent", m_shadow_extent);
     m_ground.set("u_shadow", 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m_shadow_texture.get());
@@ -120,6 +121,14 @@ glm::vec4 shadow_bounds(std::span<const ShadowBlob> blobs) {
     return {low, high - low};
 }
 
+// The texels of the texture's corner that cover `rect` (x, z sizes in its .z, .w).
+glm::ivec2 shadow_texels(const glm::vec4& rect) {
+    const auto texels = [](float metres) {
+        return std::clamp(int(std::ceil(metres / GroundRenderer::kShadowTexelMetres)), 16, GroundRenderer::kShadowTextureSide);
+    };
+    return {texels(rect.z), texels(rect.w)};
+}
+
 // World (x, 0, z) inside `rect` onto the texture's clip square [-1, 1]^2.
 glm::mat4 ground_to_texture(const glm::vec4& rect) {
     glm::mat4 m(0.0f);
@@ -137,12 +146,15 @@ void GroundRenderer::update_shadows(std::span<const ShadowBlob> blobs, const Sta
     GLint previous_framebuffer = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_shadow_framebuffer.get());
-    glViewport(0, 0, kShadowTextureSide, kShadowTextureSide);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
+    // All of it: the linear filter reads half a texel past the drawn corner.
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
+    const glm::ivec2 texels = shadow_texels(m_shadow_rect);
+    m_shadow_extent = glm::vec2(texels) / float(kShadowTextureSide);
+    glViewport(0, 0, texels.x, texels.y);
     // Each blob keeps (1 - its alpha) of what is there: the blend the blobs had on screen.
     glEnable(GL_BLEND);
     glBlendFunc(GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);

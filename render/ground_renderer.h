@@ -37,8 +37,9 @@ public:
 
     // Fills the viewport with the backdrop; no depth write.
     void draw_backdrop(const StageStyle& style);
-    // Renders the blobs into the shadow texture (kShadowTextureSide texels a side over their
-    // bounds; overlapping blobs multiply, so the shadow deepens where joints gather without
+    // Renders the blobs into the shadow texture (a texel per kShadowTexelMetres over their
+    // bounds, at most kShadowTextureSide a side: a corner of the texture when the blobs cover
+    // little ground, so one skeleton's shadows shade a tenth of the texels; overlapping blobs multiply, so the shadow deepens where joints gather without
     // going black). Call before the view's own drawing: it sets its own viewport, turns the
     // scissor test off, and binds the draw framebuffer that was bound back.
     void update_shadows(std::span<const ShadowBlob> blobs, const StageStyle& style);
@@ -47,6 +48,8 @@ public:
     void draw_ground(const CameraMatrices& camera, const glm::vec3& center, const StageStyle& style);
 
     static constexpr int kShadowTextureSide = 256;
+    // The smallest blob (a foot on the ground) is 6 cm across its radius: three texels.
+    static constexpr float kShadowTexelMetres = 0.02f;
 
 private:
     GroundRenderer() = default;
@@ -63,6 +66,7 @@ private:
     GlTexture m_shadow_texture;  // R16F, 1 = unshadowed
     GlFramebuffer m_shadow_framebuffer;
     glm::vec4 m_shadow_rect{0.0f, 0.0f, 0.0f, 0.0f};  // world x, z of its corner; size x, z (0: no shadow)
+    glm::vec2 m_shadow_extent{1.0f, 1.0f};            // of the texture that m_shadow_rect covers, in x and z
 };
 
 }  // namespace motex::render

@@ -32,7 +32,7 @@ MeshGeometry make_bone(int shoulder_rings, int segments);
 // axis, as bones and spheres have): shaders/lit.vert transforms normals with that shortcut.
 struct MeshInstance {
     glm::mat4 model{1.0f};
-    glm::vec3 color{1.0f};
+    glm::vec3 color{1.0f};  // linear (not sRGB)
 };
 
 class InstancedMesh {

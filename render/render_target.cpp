@@ -11,11 +11,21 @@
 
 namespace motex::render {
 
+namespace {
+
+// A frame's depth is never read: the 3D view clears its own (render/scene_renderer.h) and the
+// rest is ImGui. Under a CPU rasterizer clearing it was a memset of the whole window a frame.
+void clear_colour_only(const glm::vec3& clear_color) {
+    glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+}  // namespace
+
 void begin_window_frame(int framebuffer_width, int framebuffer_height, const glm::vec3& clear_color) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, std::max(framebuffer_width, 1), std::max(framebuffer_height, 1));
-    glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    clear_colour_only(clear_color);
 }
 
 void wait_for_gpu() { glFinish(); }
@@ -72,8 +82,7 @@ Result<OffscreenTarget> OffscreenTarget::create(int width, int height, int sampl
 void OffscreenTarget::begin_frame(const glm::vec3& clear_color) {
     glBindFramebuffer(GL_FRAMEBUFFER, drawn_framebuffer());
     glViewport(0, 0, m_width, m_height);
-    glClearColor(clear_color.r, clear_color.g, clear_color.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    clear_colour_only(clear_color);
 }
 
 void OffscreenTarget::resolve() {

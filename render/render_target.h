@@ -12,7 +12,7 @@
 
 namespace motex::render {
 
-// Binds the window's framebuffer, sets the viewport to all of it and clears it.
+// Binds the window's framebuffer, sets the viewport to all of it and clears its colour.
 void begin_window_frame(int framebuffer_width, int framebuffer_height, const glm::vec3& clear_color);
 
 // Blocks until every GL command issued so far has finished (for timing frames).
@@ -29,7 +29,7 @@ public:
     int height() const { return m_height; }
 
     // Binds the framebuffer drawn into (the multisampled one, if any), viewport = all of it,
-    // and clears it.
+    // and clears its colour.
     void begin_frame(const glm::vec3& clear_color);
     // Resolves the samples and returns width x height RGBA8 pixels, top row first, alpha 255.
     std::vector<std::uint8_t> read_rgba8();

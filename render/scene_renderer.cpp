@@ -65,7 +65,7 @@ void SceneRenderer::draw(const ViewRect& rect, const OrbitCamera& camera, std::s
     const Lighting lighting = camera_lighting(matrices);
     for (const SceneCharacter& c : characters)
         if (c.pose != nullptr) m_skeleton.add(*c.pose, c.style);
-    m_skeleton.draw_added(matrices, lighting);
+    m_skeleton.draw_added(matrices, lighting, rect.height);
     if (overlays != nullptr) m_overlay.draw_ribbons(matrices, *overlays);
 
     glDisable(GL_SCISSOR_TEST);

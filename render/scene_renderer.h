@@ -35,11 +35,13 @@ public:
     // Draws the scene into `rect`, leaving the viewport set to it: the stage, the ground marks
     // of `overlays` (may be null), the characters, then the overlays' ribbons. Checks GL errors
     // after drawing; gl_errors() returns the latest report (empty when clean). The bones and
-    // joints of all characters take two instanced draw calls in all.
+    // joints of all characters take two instanced draw calls per level of detail in use.
     void draw(const ViewRect& rect, const OrbitCamera& camera, std::span<const SceneCharacter> characters,
               const OverlayScene* overlays = nullptr);
 
     const std::string& gl_errors() const { return m_gl_errors; }
+    // Triangles of the skeletons in the last draw (render/mesh_detail.h sets how many).
+    long skeleton_triangles() const { return m_skeleton.last_triangle_count(); }
     StageStyle& stage_style() { return m_stage; }
 
 private:

@@ -1,12 +1,14 @@
 #pragma once
-// Draws a pose of a skeleton (render/world_frame.h) as lit, tapered bones from each joint
-// to its children and a sphere at every joint. The narrow interface of STYLE.md rule 12.
+// Draws poses of skeletons (render/world_frame.h) as lit, tapered bones from each joint to
+// its children and a sphere at every joint. The narrow interface of STYLE.md rule 12.
+#include <array>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/error.h"
 #include "render/instanced_mesh.h"
+#include "render/mesh_detail.h"
 #include "render/orbit_camera.h"
 #include "render/shader_program.h"
 #include "render/world_frame.h"
@@ -32,26 +34,41 @@ public:
     // Builds the shaders and meshes; needs a current GL context. Fails with the shader log.
     static Result<SkeletonRenderer> create();
 
-    // Draws into the bound framebuffer with depth testing. Bones shorter than 1 mm (BVH joints
-    // that sit on their parent) are skipped.
-    void draw(const CameraMatrices& camera, const Lighting& lighting, const SkeletonPose& pose, const SkeletonStyle& style);
-
-    // Batches: add() queues a pose, draw_added() draws every queued pose in two instanced draw
-    // calls in all (bones, joints), however many skeletons, and empties the queue.
+    // add() queues a pose; draw_added() draws every queued pose into the bound framebuffer
+    // with depth testing, and empties the queue. Each bone and joint gets the detail its size
+    // on screen needs (render/mesh_detail.h), so there are two instanced draw calls per level
+    // in use, however many skeletons. Bones shorter than 1 mm (BVH joints that sit on their
+    // parent) are skipped.
     void add(const SkeletonPose& pose, const SkeletonStyle& style);
-    void draw_added(const CameraMatrices& camera, const Lighting& lighting);
-    // Triangles of one bone and of one joint sphere (what a skeleton costs to draw).
-    int bone_triangles() const { return m_bone_mesh.triangle_count(); }
-    int joint_triangles() const { return m_joint_mesh.triangle_count(); }
+    void draw_added(const CameraMatrices& camera, const Lighting& lighting, int viewport_height_px);
+
+    // Triangles the last draw_added() drew: what the skeletons on screen cost the vertex stage.
+    long last_triangle_count() const { return m_last_triangle_count; }
 
 private:
     SkeletonRenderer() = default;
 
+    // A queued bone or joint: its instance and the points its size on screen is taken at.
+    struct QueuedSolid {
+        MeshInstance instance;
+        glm::vec3 from;
+        glm::vec3 to;   // the same point for a sphere
+        float radius;       // metres
+    };
+    using Levels = std::array<std::vector<MeshInstance>, kMeshDetails.size()>;
+    static void sort_by_detail(const std::vector<QueuedSolid>& queued, const CameraMatrices& camera, int viewport_height_px,
+                               Levels& out);
+    long draw_levels(std::array<InstancedMesh, kMeshDetails.size()>& meshes, Levels& levels);
+
     ShaderProgram m_program;
-    InstancedMesh m_bone_mesh;
-    InstancedMesh m_joint_mesh;
-    std::vector<MeshInstance> m_bones;   // queued by add(), storage reused every frame
-    std::vector<MeshInstance> m_joints;  // queued by add(), storage reused every frame
+    std::array<InstancedMesh, kMeshDetails.size()> m_bone_meshes;
+    std::array<InstancedMesh, kMeshDetails.size()> m_joint_meshes;
+    // Storage reused every frame.
+    std::vector<QueuedSolid> m_bones;
+    std::vector<QueuedSolid> m_joints;
+    Levels m_bone_levels;
+    Levels m_joint_levels;
+    long m_last_triangle_count = 0;
 };
 
 }  // namespace motex::render

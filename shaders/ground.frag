@@ -11,7 +11,8 @@ uniform vec3 u_major_color;
 uniform vec2 u_fade_center;
 uniform float u_fade_radius;
 uniform sampler2D u_shadow;   // 1 = unshadowed
-uniform vec4 u_shadow_rect;   // world x, z of the texture's corner; its size x, z (0: none)
+uniform vec4 u_shadow_rect;   // world x, z of the shadows' corner; their size x, z (0: none)
+uniform vec2 u_shadow_extent; // of the texture the shadows fill, from its corner, in x and z
 
 // 1 on a line of the lattice with the given spacing, 0 between lines; width in pixels.
 float grid_lines(vec2 p, float spacing, float width_px, out float cells_per_pixel) {
@@ -44,7 +45,7 @@ void main() {
 
     if (u_shadow_rect.z > 0.0) {
         vec2 uv = (p - u_shadow_rect.xy) / u_shadow_rect.zw;
-        if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) color *= texture(u_shadow, uv).r;
+        if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) color *= texture(u_shadow, uv * u_shadow_extent).r;
     }
 
     float fade = 1.0 - smoothstep(0.35 * u_fade_radius, u_fade_radius, length(p - u_fade_center));

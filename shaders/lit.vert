@@ -6,7 +6,7 @@ layout(location = 2) in vec4 i_model_x;
 layout(location = 3) in vec4 i_model_y;
 layout(location = 4) in vec4 i_model_z;
 layout(location = 5) in vec4 i_model_w;
-layout(location = 6) in vec3 i_color;
+layout(location = 6) in vec3 i_color;  // linear
 uniform mat4 u_view_projection;
 out vec3 v_world;
 out vec3 v_normal;
@@ -21,6 +21,6 @@ void main() {
     vec3 inverse_square_scale = 1.0 / vec3(dot(linear[0], linear[0]), dot(linear[1], linear[1]), dot(linear[2], linear[2]));
     v_normal = linear * (a_normal * inverse_square_scale);
     v_world = world.xyz;
-    v_albedo = pow(i_color, vec3(2.2));  // once per vertex, not per fragment
+    v_albedo = i_color;
     gl_Position = u_view_projection * world;
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "app/app_test_support.h"
@@ -110,6 +111,30 @@ TEST_CASE("a benchmark prints the render scales it used", "[app][scene-target][b
     }
 }
 
+// "...; 7168 skeleton triangles in the last frame".
+long skeleton_triangles(const std::string& benchmark_output) {
+    const size_t at = benchmark_output.find(" skeleton triangles");
+    if (at == std::string::npos) return -1;
+    const size_t start = benchmark_output.rfind(' ', at - 1);
+    return std::atol(benchmark_output.c_str() + start + 1);
+}
+
+TEST_CASE("a view rendered at a lower scale draws its skeletons with fewer triangles", "[app][scene-target][benchmark]") {
+    long triangles[2] = {0, 0};
+    const char* scales[2] = {"1", "0.25"};
+    for (int i = 0; i < 2; ++i) {
+        const CommandResult r = run_app(std::string("--benchmark 2 --size 1280x720 --render-scale ") + scales[i] + " " + shell_quote(kWalk));
+        INFO(r.out << r.err);
+        REQUIRE(r.exit_code == 0);
+        triangles[i] = skeleton_triangles(r.out);
+    }
+    INFO("full scale " << triangles[0] << ", quarter scale " << triangles[1]);
+    // 07_05 has 31 joints and 30 bones that show: even the coarsest level gives each a few
+    // dozen triangles, and a quarter of the pixels lets most of them go one level coarser.
+    CHECK(triangles[1] > 30 * 30);
+    CHECK(triangles[1] < triangles[0] * 2 / 3);
+}
+
 TEST_CASE("a bad --render-scale is refused with a clear message", "[app][scene-target][invalid]") {
     for (const char* bad : {"0.2", "1.5", "0", "-1", "half", "0.5x"}) {
         const CommandResult r = run_app(std::string("--screenshot never.png --render-scale ") + bad + " " + shell_quote(kWalk));
@@ -120,4 +145,34 @@ TEST_CASE("a bad --render-scale is refused with a clear message", "[app][scene-t
     const CommandResult missing = run_app("--benchmark 3 --render-scale");
     CHECK(missing.exit_code == 2);
     CHECK(missing.err.find("expected a render scale (0.25 to 1) after --render-scale") != std::string::npos);
+}
+
+TEST_CASE("--play-for plays the clip in the window, prints its frame times and saves nothing", "[app][scene-target][window]") {
+    const std::string dir = scratch_dir("play_for");
+    const std::string environment =
+        "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ";
+    const CommandResult r = run_app("--play-for 1.5 --size 640x400 --skeletons 2 " + shell_quote(kWalk), environment);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const size_t at = r.out.find(" frames in the window, 640x400");
+    REQUIRE(at != std::string::npos);
+    // Playing: the view changes from frame to frame, so most frames rendered it (at whatever
+    // scale; a frame that shows the same clip frame as the last reuses its picture).
+    const int frames = std::atoi(r.out.c_str());
+    CHECK(frames >= 5);
+    int rendered = 0;
+    for (size_t x = r.out.find(" x ", r.out.find("render scale ")); x != std::string::npos; x = r.out.find(" x ", x + 3))
+        rendered += std::atoi(r.out.c_str() + x + 3);
+    CHECK(rendered > frames / 2);
+    CHECK(r.out.find("wall ") != std::string::npos);
+    // A measurement is not a session: no settings, window layout or autosave written.
+    CHECK_FALSE(std::filesystem::exists(dir + "/config"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/state/motex/autosave.motex.json"));
+
+    const CommandResult mixed = run_app("--play-for 1 --benchmark 3 " + shell_quote(kWalk));
+    CHECK(mixed.exit_code == 2);
+    CHECK(mixed.err.find("expected --play-for without --screenshot, --benchmark and --script") != std::string::npos);
+    const CommandResult bad = run_app("--play-for 0 " + shell_quote(kWalk));
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("expected seconds (above 0, up to 3600) after --play-for") != std::string::npos);
 }

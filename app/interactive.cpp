@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "app/app.h"
 #include "app/frame_stats.h"
@@ -76,6 +77,35 @@ WindowPlacement placement_of(const PlatformWindow& window) {
     return placement;
 }
 
+// --play-for: the window plays the clip and logs the time of each whole frame (the swap
+// included) for a given time, then says what it measured.
+class PlaybackMeasurement {
+public:
+    PlaybackMeasurement(App& app, double seconds, double now)
+        : m_app(app), m_seconds(seconds), m_start(now), m_counts_at_start(app.viewport().render_counts()) {
+        app.playback().set_playing(true);
+    }
+    // The frame that ran from `last` to `now`; false once the time is up.
+    bool frame(double last, double now) {
+        if (last > m_start) m_log.add(1000.0 * (now - last), m_app.viewport().picture_quality());
+        return now - m_start < m_seconds;
+    }
+    void report(const PlatformWindow& window, const AppOptions& options) const {
+        const WindowPlacement placement = placement_of(window);
+        std::printf("%d frames in the window, %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s, the swap included) on %s: %s; "
+                    "3D view render scale %s\n",
+                    m_log.frames(), placement.width, placement.height, options.msaa_samples, options.skeletons,
+                    options.skeletons == 1 ? "" : "s", render::gl_context_summary().c_str(), m_log.summary().c_str(),
+                    render_counts_text(counts_since(m_counts_at_start, m_app.viewport().render_counts())).c_str());
+    }
+
+private:
+    App& m_app;
+    double m_seconds, m_start;
+    std::map<render::RenderQuality, int> m_counts_at_start;
+    FrameLog m_log;
+};
+
 }  // namespace
 
 int run_interactive(const AppOptions& options) {
@@ -115,10 +145,8 @@ int run_interactive(const AppOptions& options) {
     if (opened) app.editor().start_clean();
     Autosave autosave(default_autosave_path(), options.autosave_interval);
     if (!measuring) check_for_recovery(app, autosave, options.recover);
-    if (measuring) app.playback().set_playing(true);
-    FrameLog frame_log;
-    const std::map<render::RenderQuality, int> counts_at_start = app.viewport().render_counts();
-    const double measure_start = (*window)->time_seconds();
+    std::optional<PlaybackMeasurement> measurement;
+    if (measuring) measurement.emplace(app, *options.play_for, (*window)->time_seconds());
 
     const glm::vec3 clear(0.12f, 0.125f, 0.133f);
     double last = (*window)->time_seconds();
@@ -127,8 +155,7 @@ int run_interactive(const AppOptions& options) {
         (*window)->poll_events();
         if (std::vector<std::string> dropped = (*window)->take_dropped_paths(); !dropped.empty()) (void)app.open_dropped(dropped);
         const double now = (*window)->time_seconds();
-        if (measuring && last > measure_start) frame_log.add(1000.0 * (now - last), app.viewport().picture_quality());
-        if (measuring && now - measure_start >= *options.play_for) break;
+        if (measurement && !measurement->frame(last, now)) break;
         const Layout layout = (*window)->begin_gui_frame();
         app.update(now - last);
         last = now;
@@ -153,13 +180,8 @@ int run_interactive(const AppOptions& options) {
             std::fprintf(stderr, "motex: warning: %s\n", reported_gl_errors.c_str());
         }
     }
-    if (measuring) {
-        const WindowPlacement placement = placement_of(**window);
-        std::printf("%d frames in the window, %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s, the swap included) on %s: %s; "
-                    "3D view render scale %s\n",
-                    frame_log.frames(), placement.width, placement.height, options.msaa_samples, options.skeletons,
-                    options.skeletons == 1 ? "" : "s", render::gl_context_summary().c_str(), frame_log.summary().c_str(),
-                    render_counts_text(counts_since(counts_at_start, app.viewport().render_counts())).c_str());
+    if (measurement) {
+        measurement->report(**window, options);
         return 0;
     }
     // A clean exit. The popup's Discard already removed an offered autosave; one the user never

@@ -124,7 +124,10 @@ glm::vec4 shadow_bounds(std::span<const ShadowBlob> blobs) {
 // The texels of the texture's corner that cover `rect` (x, z sizes in its .z, .w).
 glm::ivec2 shadow_texels(const glm::vec4& rect) {
     const auto texels = [](float metres) {
-        return std::clamp(int(std::ceil(metres / GroundRenderer::kShadowTexelMetres)), 16, GroundRenderer::kShadowTextureSide);
+        // Compared as floats first: a pose far out (or not finite) must not overflow the int.
+        const float wanted = std::ceil(metres / GroundRenderer::kShadowTexelMetres);
+        constexpr int kLeast = 16, kMost = GroundRenderer::kShadowTextureSide;
+        return wanted >= float(kLeast) ? (wanted < float(kMost) ? int(wanted) : kMost) : kLeast;
     };
     return {texels(rect.z), texels(rect.w)};
 }

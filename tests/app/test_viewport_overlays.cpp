@@ -24,7 +24,7 @@ using Classifier = std::function<bool(const Pixel&)>;
 // The colours below are the overlays' sRGB colours blended over the dark ground or backdrop,
 // from the faintest that shows to full strength. None of them accepts the bones' orange, the
 // joints' cream, the preview's green, the grey grid or the muted red and blue axis lines.
-bool is_bone(const Pixel& p) { return p[0] >= 80 && p[0] - p[2] >= 60 && p[0] >= p[1] + 25 && p[1] >= p[2] + 20; }
+bool is_bone(const Pixel& p) { return is_bone_colour(p); }  // app/app_test_support.h
 bool is_trail(const Pixel& p) { return p[0] >= 90 && p[2] >= 80 && p[0] - p[1] >= 45 && p[2] - p[1] >= 40; }
 bool is_left_foot(const Pixel& p) { return p[2] >= 100 && p[2] - p[0] >= 35 && p[2] - p[1] >= 50; }
 bool is_right_foot(const Pixel& p) {

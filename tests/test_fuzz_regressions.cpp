@@ -25,6 +25,22 @@ std::string fuzz_input(const std::string& name) {
 
 }  // namespace
 
+// A clip path "//" was kept as "//" by lexically_normal, written relative to the project's
+// folder as "..", and read back as "/": a save and load changed the project.
+TEST_CASE("fuzz_project: a path with a leading double slash survives a round trip", "[fuzz][project]") {
+    const std::string path = "/nonexistent-motex-fuzz/project.motex.json";
+    Result<app::ProjectFile> project = app::parse_project(fuzz_input("project-double-slash.json"), path);
+    REQUIRE(project.ok());
+    REQUIRE(project->state.clips.size() == 3);
+    CHECK(project->state.clips[0].path == "/walks/07_15.bvh");
+    CHECK(project->state.clips[1].path == "/");
+    CHECK(project->state.clips[2].path == "/walks/07_05.bvh");
+    Result<app::ProjectFile> back = app::parse_project(app::project_json(project->state, path, project->autosave_of), path);
+    REQUIRE(back.ok());
+    CHECK(back->state == project->state);
+    CHECK(app::normalized_path("//tmp//x/../y.bvh") == "/tmp/y.bvh");
+}
+
 // nlohmann throws out_of_range (not parse_error) for a number beyond a double; the project
 // parser caught only parse_error, so the app terminated on such a file.
 TEST_CASE("fuzz_project: a number too large for a double is an error, not a crash", "[fuzz][project]") {

@@ -26,7 +26,15 @@ std::string normalized_path(const std::string& path) {
     if (path.empty()) return path;
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
-    return (ec ? std::filesystem::path(path) : absolute).lexically_normal().string();
+    return lexically_normal_path(ec ? std::filesystem::path(path) : absolute);
+}
+
+std::string lexically_normal_path(const std::filesystem::path& path) {
+    std::string text = path.lexically_normal().string();
+    const size_t first_other = text.find_first_not_of('/');
+    const size_t slashes = first_other == std::string::npos ? text.size() : first_other;
+    if (slashes > 1) text.erase(0, slashes - 1);
+    return text;
 }
 
 }  // namespace motex::app

@@ -2,6 +2,7 @@
 // The editable part of a document as plain data: what a project file stores, what every
 // command changes and what undo restores. The loaded motions and everything derived from
 // them (FK, the render world) live elsewhere and are rebuilt from this.
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -38,5 +39,9 @@ bool operator==(const DocumentState& a, const DocumentState& b);
 
 // The path as the state stores it: absolute and lexically normal.
 std::string normalized_path(const std::string& path);
+// `path` lexically normal, with one leading slash where it had several: std::filesystem keeps
+// a leading "//" (POSIX lets it name another root), Linux reads it as "/", and a clip's path
+// must come back from a project's relative form as the same string.
+std::string lexically_normal_path(const std::filesystem::path& path);
 
 }  // namespace motex::app

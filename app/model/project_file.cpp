@@ -31,7 +31,7 @@ std::string stored_path(const std::string& clip, const fs::path& folder) {
 
 std::string resolved_path(const std::string& stored, const fs::path& folder) {
     const fs::path p(stored);
-    return (p.is_absolute() ? p : folder / p).lexically_normal().string();
+    return lexically_normal_path(p.is_absolute() ? p : folder / p);
 }
 
 // The engine's settings JSON without what a project keeps elsewhere: stride boundaries are

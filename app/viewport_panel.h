@@ -4,8 +4,8 @@
 // app/viewport_overlays.h (bone trails, footprints, stride marks) and their options. The view
 // renders into its own multisampled render::SceneTarget, at a reduced scale (and at last
 // without MSAA) while the picture moves and the frames run over budget, at full quality once
-// it is still, and not at all when
-// nothing it shows changed (the last picture is composited again).
+// it is still, and not at all when nothing it shows changed (the last picture is composited
+// again).
 #include <chrono>
 #include <map>
 #include <optional>

@@ -51,7 +51,7 @@ public:
         // A short moving average: one slow frame (a page fault, another process) does not step.
         m_average_ms = m_frames_at_level == 0 ? milliseconds : 0.7 * m_average_ms + 0.3 * milliseconds;
         if (++m_frames_at_level < kSettleFrames) return;
-        if (m_average_ms > 1.1 * m_budget_ms && m_level > 0) return go_to(finest_level_fitting(m_budget_ms));
+        if (m_average_ms > 1.1 * m_budget_ms && m_level > 0) return go_to(finest_level_fitting());
         if (m_level + 1 < int(kLevels.size()) && predicted_ms(m_level + 1) < 0.85 * m_budget_ms) go_to(m_level + 1);
     }
     RenderQuality quality() const { return kLevels[size_t(m_level)]; }
@@ -62,10 +62,10 @@ private:
     double predicted_ms(int level) const {
         return m_average_ms * relative_cost(kLevels[size_t(level)]) / relative_cost(quality());
     }
-    // Below the current level (the coarsest when none is predicted to fit).
-    int finest_level_fitting(double budget_ms) const {
+    // Below the current level (the coarsest when none is predicted to fit the budget).
+    int finest_level_fitting() const {
         int level = m_level - 1;
-        while (level > 0 && predicted_ms(level) > budget_ms) --level;
+        while (level > 0 && predicted_ms(level) > m_budget_ms) --level;
         return level;
     }
     void go_to(int level) {

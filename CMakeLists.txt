@@ -44,6 +44,13 @@ add_library(motex_warnings INTERFACE)
 target_compile_options(motex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 if(MOTEX_WERROR)
   target_compile_options(motex_warnings INTERFACE -Werror)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # At -O3 (Release) GCC 12 reports out-of-bounds and overlapping copies inside libstdc++'s
+    # own string and vector code that are not there (GCC bugs 105329, 105651); they stay
+    # warnings, so a Release build is not refused for them.
+    target_compile_options(motex_warnings INTERFACE -Wno-error=array-bounds -Wno-error=restrict
+                           -Wno-error=stringop-overflow -Wno-error=stringop-overread)
+  endif()
 endif()
 if(MOTEX_NATIVE_ID)
   # GCC 12 reports uninitialized reads inside Eigen's AVX-512 packet code that are not there.

@@ -2,7 +2,9 @@
 // Prints: the headline run (pixel, correlation weighting, n = 20, 1200 frames), how time grows
 // with input length (the clip given 1, 2, 4, 8 times) and output length (1x..8x of 1200
 // frames), and the fast path against the brute-force reference on the same short run.
-//   bench_synth [repetitions]
+// Last, the headline run against the brute-force reference over all 1200 frames (about 40 s of
+// the reference's scan; --no-full-reference skips it).
+//   bench_synth [repetitions] [--no-full-reference]
 #include <algorithm>
 #include <ctime>
 #include <cstdio>
@@ -71,10 +73,36 @@ PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool re
     return p;
 }
 
+bool same_output(const MethodOutput& a, const MethodOutput& b) {
+    return a.values == b.values && a.provenance.frame == b.provenance.frame && a.provenance.clip == b.provenance.clip;
+}
+
+// The target's ratio as measured, not scaled from a short run: the headline's 1200 frames by
+// the fast path (1 and 2 threads) and once by the reference, outputs compared value for value.
+void compare_full_run(const std::vector<Texture>& one) {
+    const PixelParams ref_p = pixel_params_for(Weighting::Correlation, 0, 1200, true);
+    MethodOutput ref, fast1, fast2;
+    const Timing t_ref = timed([&] { ref = pixel(one, ref_p); }, 1);
+    const Timing t1 = timed([&] { fast1 = pixel(one, pixel_params_for(Weighting::Correlation, 0, 1200, false, 1)); });
+    const Timing t2 = timed([&] { fast2 = pixel(one, pixel_params_for(Weighting::Correlation, 0, 1200, false, 2)); });
+    std::printf("\nfull run: pixel, correlation (all channels), n=20, 1200 frames, fast vs brute-force reference\n");
+    std::printf("  %-22s %12s %12s %10s %10s\n", "", "fast ms", "ref ms", "ratio", "identical");
+    std::printf("  %-22s %12.1f %12.0f %9.0fx %10s\n", "1 thread (CPU)", t1.cpu, t_ref.cpu, t_ref.cpu / t1.cpu,
+                same_output(fast1, ref) ? "yes" : "NO");
+    std::printf("  %-22s %12.1f %12.0f %9.0fx %10s\n", "2 threads (wall)", t2.wall, t_ref.wall, t_ref.wall / t2.wall,
+                same_output(fast2, ref) ? "yes" : "NO");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc > 1) g_repetitions = std::max(1, std::atoi(argv[1]));
+    bool full_reference = true;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--no-full-reference")
+            full_reference = false;
+        else
+            g_repetitions = std::max(1, std::atoi(argv[i]));
+    }
     Result<Motion> loaded = load_motion(std::string(MOTEX_MOCAP_DIR) + "/cmu-bvh/motion-viewer/07_05.bvh");
     if (!loaded.ok()) {
         std::fprintf(stderr, "%s\n", loaded.error().to_string().c_str());
@@ -136,7 +164,7 @@ int main(int argc, char** argv) {
         MethodOutput fast, ref;
         const double fast_ms = best_ms([&] { fast = pixel(one, fast_p); });
         const double ref_ms = best_ms([&] { ref = pixel(one, ref_p); }, 1);
-        const bool same = fast.values == ref.values && fast.provenance.frame == ref.provenance.frame;
+        const bool same = same_output(fast, ref);
         std::printf("%-32s %8d %12.2f %12.1f %9.0fx %10s\n", v.name, frames, fast_ms, ref_ms, ref_ms / fast_ms,
                     same ? "yes" : "NO");
         const double full_fast = best_ms([&] { pixel(one, pixel_params_for(v.weighting, v.top_k, 1200)); }, 1);
@@ -144,6 +172,8 @@ int main(int argc, char** argv) {
         std::printf("%-32s %8d %12.1f %12.0f %9.0fx %10s\n", "  scaled to 1200 frames", 1200, full_fast,
                     per_frame_ref * 1180, per_frame_ref * 1180 / full_fast, "(est.)");
     }
+
+    if (full_reference) compare_full_run(one);
 
     std::printf("\njoint, n=20, 1200 output frames%14s\n", "ms");
     for (Weighting w : {Weighting::Correlation, Weighting::Physical}) {

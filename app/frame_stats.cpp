@@ -5,17 +5,11 @@
 #include <cstdio>
 #include <numeric>
 
+#include "core/percentile.h"
+
 namespace motex::app {
 
 namespace {
-
-// The p-th quantile (0..1) of `values` (nearest rank).
-double quantile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const size_t rank = size_t(std::ceil(p * double(values.size())));
-    return values[std::clamp(rank, size_t(1), values.size()) - 1];
-}
 
 double mean(const std::vector<double>& values) {
     return values.empty() ? 0.0 : std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
@@ -36,8 +30,8 @@ std::string FrameLog::summary() const {
     std::snprintf(text, sizeof text,
                   "wall %.2f ms per frame (%.1f fps), p95 %.2f ms; the last %zu frames (after the last change of scale): "
                   "wall %.2f ms per frame, p95 %.2f ms",
-                  all_mean, all_mean > 0.0 ? 1000.0 / all_mean : 0.0, quantile(m_ms, 0.95), settled.size(), mean(settled),
-                  quantile(settled, 0.95));
+                  all_mean, all_mean > 0.0 ? 1000.0 / all_mean : 0.0, percentile(m_ms, 0.95), settled.size(), mean(settled),
+                  percentile(settled, 0.95));
     return text;
 }
 

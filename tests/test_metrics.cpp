@@ -10,6 +10,7 @@
 #include "core/analysis/metrics.h"
 #include "core/analysis/metrics_json.h"
 #include "core/io/motion_file.h"
+#include "core/percentile.h"
 #include "core/synth/patch.h"
 #include "core/synth/pixel.h"
 #include "support.h"
@@ -72,6 +73,25 @@ Motion cubic_point(int frames, double fps) {
 }
 
 }  // namespace
+
+TEST_CASE("percentile: a value of the data at rank round(p (n - 1))", "[metrics]") {
+    CHECK(percentile({}, 0.5) == 0.0);
+    CHECK(percentile({7.0}, 0.99) == 7.0);
+    const std::vector<double> five{5.0, 1.0, 4.0, 2.0, 3.0};
+    CHECK(percentile(five, 0.0) == 1.0);
+    CHECK(percentile(five, 0.5) == 3.0);
+    CHECK(percentile(five, 1.0) == 5.0);
+    CHECK(percentile(five, 0.37) == 2.0);  // rank 1.48 rounds to 1
+    CHECK(percentile(five, 0.38) == 3.0);  // rank 1.52 rounds to 2
+    CHECK(percentile(five, -1.0) == 1.0);  // clamped, not an index below the first
+    CHECK(percentile(five, 2.0) == 5.0);
+    std::vector<double> hundred(100);
+    for (int i = 0; i < 100; ++i) hundred[static_cast<std::size_t>(99 - i)] = i + 1.0;  // 100 .. 1
+    CHECK(percentile(hundred, 0.95) == 95.0);  // rank 94.05
+    CHECK(percentile(hundred, 0.99) == 99.0);  // rank 98.01
+    std::vector<double> scratch = hundred;
+    CHECK(percentile_in_place(scratch, 0.5) == 51.0);  // rank 49.5 rounds up
+}
 
 TEST_CASE("metrics: invalid input", "[metrics]") {
     const Motion walk = load("cmu-amc/mocapPlayer/07_05-walk.amc", kAsf07);

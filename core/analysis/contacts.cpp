@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/percentile.h"
+
 namespace motex {
 
 namespace {
@@ -19,16 +21,6 @@ Vec3 up_vector(UpAxis up) { return up == UpAxis::Z ? Vec3(0.0, 0.0, 1.0) : Vec3(
 int frames_for(double count, int limit) { return static_cast<int>(std::clamp(std::round(count), 1.0, double(std::max(limit, 1)))); }
 
 bool valid_joint(const PoseTrack& poses, int joint) { return joint >= 0 && joint < poses.joint_count(); }
-
-// Reorders `values` (a scratch buffer the caller reuses).
-double percentile_in_place(std::vector<double>& values, double p) {
-    if (values.empty()) return 0.0;
-    const size_t k = std::min(values.size() - 1, static_cast<size_t>(p * double(values.size() - 1) + 0.5));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-    return values[k];
-}
-
-double percentile(std::vector<double> values, double p) { return percentile_in_place(values, p); }
 
 int usable_frames(const Motion& motion, const PoseTrack& poses) { return std::min(motion.frame_count(), poses.frame_count()); }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/analysis/contacts.h"
+#include "core/percentile.h"
 #include "core/synth/patch.h"
 #include "core/synth/pixel.h"
 
@@ -101,14 +102,6 @@ double weighted_sliding_m(const FootSteps& foot, const SkateParams& params) {
 }
 
 int count_true(const std::vector<bool>& flags) { return static_cast<int>(std::count(flags.begin(), flags.end(), true)); }
-
-// Nearest-rank percentile (p in [0, 1]) of a copy of `values`; 0 for none.
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    const size_t k = std::min(values.size() - 1, static_cast<size_t>(p * double(values.size() - 1) + 0.5));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-    return values[k];
-}
 
 constexpr double kJerkPercentile = 0.99;
 

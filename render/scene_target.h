@@ -6,7 +6,7 @@
 // resolved texture outlives the frame, so an unchanged view can be composited again without
 // being drawn.
 #include "core/error.h"
-#include "render/gl_handle.h"
+#include "render/render_target.h"
 #include "render/scene_renderer.h"
 
 namespace motex::render {
@@ -30,25 +30,16 @@ public:
     // filtering when sizes differ). Does nothing while the target is empty.
     void composite(const ViewRect& rect) const;
 
-    bool empty() const { return !m_resolved_framebuffer; }
-    int width() const { return m_width; }
-    int height() const { return m_height; }
-    int samples() const { return m_samples; }
+    bool empty() const { return m_set.empty(); }
+    int width() const { return m_set.width; }
+    int height() const { return m_set.height; }
+    int samples() const { return m_set.samples; }
     // The resolved colour (RGBA8), e.g. for ImGui::Image; 0 while empty.
-    unsigned int color_texture() const { return m_resolved_texture.get(); }
+    unsigned int color_texture() const { return m_set.texture.get(); }
 
 private:
-    void release();
-
-    int m_width = 0;
-    int m_height = 0;
-    int m_samples = 0;
+    FramebufferSet m_set;
     unsigned int m_outer_framebuffer = 0;  // bound when begin() was called
-    GlFramebuffer m_multisampled_framebuffer;  // empty with one sample
-    GlRenderbuffer m_color_renderbuffer;
-    GlRenderbuffer m_depth_renderbuffer;
-    GlFramebuffer m_resolved_framebuffer;
-    GlTexture m_resolved_texture;
 };
 
 }  // namespace motex::render

@@ -5,15 +5,20 @@
 
 namespace motex::app {
 
-namespace {
-constexpr float kTimelineHeight = 112.0f;  // logical units at ui scale 1: slider, ruler, edit buttons, status
+float stride_ruler_height(float font_size) { return 20.0f * font_size / 13.0f; }
+
+float timeline_strip_height(const StripMetrics& m) {
+    const float frame_row = m.font_size + 2.0f * m.frame_padding_y;  // ImGui::GetFrameHeight()
+    const float separator = 1.0f;
+    const float rows = frame_row + stride_ruler_height(m.font_size) + frame_row + separator + m.font_size;
+    return rows + 4.0f * m.item_spacing_y + 2.0f * m.window_padding_y;
 }
 
-Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float ui_scale) {
+Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float timeline_height) {
     Layout layout;
     layout.width = display_width;
     layout.height = display_height;
-    layout.timeline_height = std::min(kTimelineHeight * ui_scale, display_height * 0.5f);
+    layout.timeline_height = std::clamp(timeline_height, 0.0f, display_height * 0.5f);
     const float strip_pixels = layout.timeline_height * framebuffer_scale;
     layout.viewport.x = 0;
     layout.viewport.y = int(std::lround(strip_pixels));

@@ -12,9 +12,24 @@ struct Layout {
     render::ViewRect viewport;     // the 3D view, framebuffer pixels (origin bottom left)
 };
 
+// The sizes the bottom strip's rows are made of (logical units): ImGui's font size and style.
+struct StripMetrics {
+    float font_size = 13.0f;
+    float frame_padding_y = 3.0f;
+    float item_spacing_y = 4.0f;
+    float window_padding_y = 8.0f;
+};
+
+// The stride ruler's height: 20 units at ImGui's default 13-unit font, growing with the font.
+float stride_ruler_height(float font_size);
+
+// The bottom strip's height: the frame slider, the stride ruler, the edit buttons, a separator
+// and the status line, each whole, with the spacing between them and the window's padding.
+float timeline_strip_height(const StripMetrics& metrics);
+
 // `display` = logical window size, `framebuffer_scale` = framebuffer pixels per logical unit,
-// `ui_scale` = the user's content scale (fonts and paddings grow with it).
-Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float ui_scale);
+// `timeline_height` = the bottom strip's (at most half the window).
+Layout compute_layout(float display_width, float display_height, float framebuffer_scale, float timeline_height);
 
 // `layout` with `logical_width` (clamped to the window) taken off its right edge: the 3D view
 // and the overlays placed by layout.width stay left of a docked side window.

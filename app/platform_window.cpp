@@ -150,7 +150,9 @@ Layout PlatformWindow::begin_gui_frame(int forced_width, int forced_height) {
         for (bool& down : io.MouseDown) down = false;
     }
     ImGui::NewFrame();
-    return compute_layout(io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.y, m_ui_scale);
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const StripMetrics metrics{ImGui::GetFontSize(), style.FramePadding.y, style.ItemSpacing.y, style.WindowPadding.y};
+    return compute_layout(io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.y, timeline_strip_height(metrics));
 }
 
 void PlatformWindow::render_gui() {

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <string>
 
 namespace motex::app {
@@ -35,6 +36,12 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
         ImGui::End();
         return false;
     }
+    // The sliders take the width the longest label leaves: beside ImGui's default (65% of the
+    // window) "minimum jump" was cut off at the app's 15 px font.
+    float label_room = 0.0f;
+    for (const char* label : {"top-k (0 = all)", "physical radius", "neighborhood", "patch frames", "minimum jump"})
+        label_room = std::max(label_room, ImGui::CalcTextSize(label).x);
+    ImGui::PushItemWidth(-(label_room + ImGui::GetStyle().ItemInnerSpacing.x));
     const SynthesisSettings s = editor.state().synthesis;
     int method = static_cast<int>(s.method);
     if (ImGui::Combo("method", &method, kMethods, IM_ARRAYSIZE(kMethods)) && method != static_cast<int>(s.method))
@@ -71,6 +78,7 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
         ImGui::TextUnformatted("running...");
     }
     if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
+    ImGui::PopItemWidth();
     ImGui::End();
     return run_now;
 }

@@ -8,10 +8,6 @@
 
 namespace motex::app {
 
-namespace {
-constexpr float kRulerHeight = 20.0f;  // logical units at ui scale 1
-}
-
 void TimelinePanel::handle_shortcuts(const ImGuiIO& io, Playback& playback, Editor& editor) {
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     // GLFW reports letters by their upper-case ASCII codes.
@@ -110,7 +106,7 @@ void TimelinePanel::gui(const Layout& layout, Playback& playback, Editor& editor
         ImGui::SameLine();
         ImGui::TextUnformatted(time_label);
 
-        m_ruler.gui(playback, editor, kRulerHeight * ImGui::GetFontSize() / 13.0f);
+        m_ruler.gui(playback, editor, stride_ruler_height(ImGui::GetFontSize()));
         if (has_clip && editor.current_frame_count() > 0) edit_buttons(playback, editor);
         ImGui::EndDisabled();
 

@@ -13,7 +13,7 @@ packages=(
   catch2 nlohmann-json3-dev libstb-dev libcli11-dev libfmt-dev
   libfast-float-dev libbenchmark-dev
   libgl-dev libgl1-mesa-dri xvfb xauth
-  assimp-testmodels ccache
+  assimp-testmodels ccache fonts-dejavu-core
   clang-14 libclang-rt-14-dev
 )
 

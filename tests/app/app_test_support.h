@@ -10,6 +10,11 @@
 
 namespace motex::test {
 
+// The timeline strip at the bottom of the app's window: timeline_strip_height (app/layout.h)
+// for the app's style, DejaVu Sans at 15 px, frame padding 4, item spacing 6, window padding 8.
+// The 3D view is everything above it.
+constexpr int kTimelineHeight = 125;
+
 // `environment` is prefixed to the command line ("XDG_STATE_HOME=/x ").
 // "xvfb-run ... " when there is no display to run the app on, else empty.
 inline std::string virtual_display_prefix() {

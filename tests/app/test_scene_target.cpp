@@ -17,7 +17,6 @@ namespace {
 
 const std::string kWalk = mocap("cmu-bvh/motion-viewer/07_05.bvh");
 constexpr int kWidth = 960, kHeight = 600;
-constexpr int kTimelineHeight = 112;  // the 3D view is everything above it (scale 1)
 
 RgbImage screenshot(const std::string& dir, const std::string& name, const std::string& flags) {
     const std::string png = dir + "/" + name + ".png";

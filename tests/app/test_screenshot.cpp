@@ -25,9 +25,6 @@ double mean_luma(const RgbImage& image, const PixelRegion& region) {
     return sum / (double(region.x1 - region.x0) * double(region.y1 - region.y0));
 }
 
-// The 3D view is everything above the timeline strip (112 px at scale 1).
-constexpr int kTimelineHeight = 112;
-
 }  // namespace
 
 TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view", "[app][screenshot]") {
@@ -72,6 +69,30 @@ TEST_CASE("a screenshot of CMU 07_05 shows the lit skeleton framed in the view",
     for (int y = middle.y0; y < middle.y1; y += 2)
         for (int x = middle.x0; x < middle.x1; x += 2) brightest = std::max(brightest, double(image.at(x, y)[0]));
     CHECK(brightest > backdrop + 120.0);
+}
+
+TEST_CASE("the timeline strip shows its status line whole, above the window's bottom padding", "[app][screenshot]") {
+    const std::string dir = scratch_dir("app-screenshot-status");
+    for (const char* size : {"960x600", "1280x720"}) {
+        const std::string png = dir + "/status-" + size + ".png";
+        const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 100 --size " + size + " " +
+                                        shell_quote(mocap("cmu-bvh/motion-viewer/07_05.bvh")));
+        INFO(size << "\n" << r.out << r.err);
+        REQUIRE(r.exit_code == 0);
+        const RgbImage image = load_png(png);
+        REQUIRE_FALSE(image.rgb.empty());
+        // The status line ("07_05.bvh  517 frames ...") is light text on the strip's dark grey:
+        // some in the band above the padding, none in the padding itself (a strip too short for
+        // its rows cuts the line off at the window's edge).
+        const auto light_pixels = [&](int y0, int y1) {
+            int count = 0;
+            for (int y = y0; y < y1; ++y)
+                for (int x = 0; x < image.width / 2; ++x) count += image.at(x, y)[1] > 120 ? 1 : 0;
+            return count;
+        };
+        CHECK(light_pixels(image.height - 26, image.height - 8) > 100);
+        CHECK(light_pixels(image.height - 5, image.height) == 0);
+    }
 }
 
 TEST_CASE("the camera follows the walker from the first frame to the last", "[app][screenshot]") {

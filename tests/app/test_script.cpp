@@ -41,7 +41,7 @@ std::vector<int> project_marks(const std::string& path) {
 // The stride ruler's mark colour (app/stride_ruler.cpp), in the timeline strip at the bottom.
 int ruler_mark_pixels(const RgbImage& image) {
     int count = 0;
-    for (int y = image.height - 112; y < image.height; ++y)
+    for (int y = image.height - kTimelineHeight; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             const auto p = image.at(x, y);
             count += (std::abs(p[0] - 120) < 12 && std::abs(p[1] - 215) < 12 && std::abs(p[2] - 250) < 12) ? 1 : 0;

@@ -12,6 +12,25 @@ case "$mode" in ''|--sanitize|--ci) ;; *) echo "test.sh: unknown option '$mode' 
 started=$(date +%s)
 phase() { echo "== $1 ($(( $(date +%s) - started )) s so far) =="; }
 
+# Without a display, one virtual X server (Xvfb) for the whole run: the app tests open their
+# windows on it. Otherwise each app run starts its own with xvfb-run, whose clean-up of its
+# temporary folder now and then fails under parallel tests and turns a pass into exit code 5.
+start_virtual_display() {
+    [ -z "${DISPLAY:-}" ] && command -v Xvfb >/dev/null 2>&1 || return 0
+    local number_file
+    number_file="$(mktemp)"
+    Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$number_file" 2>/dev/null &
+    local xvfb_pid=$!
+    trap "kill $xvfb_pid 2>/dev/null; rm -f '$number_file'" EXIT
+    for _ in $(seq 100); do  # Xvfb writes the display's number once it accepts clients
+        grep -q '^[0-9]' "$number_file" && break
+        sleep 0.1
+    done
+    grep -q '^[0-9]' "$number_file" || { echo "test.sh: Xvfb did not start; the app tests use xvfb-run" >&2; return 0; }
+    export DISPLAY=":$(head -n1 "$number_file")"
+    echo "test.sh: the app tests run on the virtual display $DISPLAY"
+}
+
 build_and_test() {
     local dir="$1"; shift
     bash "$here/scripts/setup.sh" "$dir"
@@ -21,6 +40,8 @@ build_and_test() {
 }
 
 phase "normal build and tests"
+bash "$here/scripts/setup.sh" "$here/build"  # Xvfb comes with it
+start_virtual_display
 build_and_test "$here/build"
 if [ -n "$mode" ]; then
     phase "ASan + UBSan + LeakSanitizer build and tests"

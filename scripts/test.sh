@@ -34,14 +34,13 @@ start_virtual_display() {
 build_and_test() {
     local dir="$1"; shift
     bash "$here/scripts/setup.sh" "$dir"
+    start_virtual_display  # after setup, which installs Xvfb; the second phase finds DISPLAY set
     cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
     cmake --build "$dir" -j "$jobs"
     (cd "$dir" && ctest --output-on-failure -j "$jobs")
 }
 
 phase "normal build and tests"
-bash "$here/scripts/setup.sh" "$here/build"  # Xvfb comes with it
-start_virtual_display
 build_and_test "$here/build"
 if [ -n "$mode" ]; then
     phase "ASan + UBSan + LeakSanitizer build and tests"

@@ -22,6 +22,9 @@ inline Error make_error(std::string file, std::string message, int line = 0, int
     return Error{std::move(file), line, column, std::move(message)};
 }
 
+// An error of the engine rather than of an input file: no file, line or column.
+inline Error engine_error(std::string message) { return Error{"", 0, 0, std::move(message)}; }
+
 template <class T>
 class [[nodiscard]] Result {
 public:

@@ -95,8 +95,4 @@ int seam_frame(int row, const std::vector<int>& cuts);
 Result<MethodOutput> synthesize_patch(const Skeleton& skeleton, const std::vector<Texture>& inputs,
                                       const SynthesisSettings& settings);
 
-// The largest output length and overlap the methods accept (bound what bad settings allocate).
-constexpr int kMaxSynthesisFrames = 200000;
-constexpr int kMaxOverlapFrames = 2048;
-
 }  // namespace motex

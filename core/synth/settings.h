@@ -8,6 +8,12 @@
 
 namespace motex {
 
+// The largest output length, neighbourhood and overlap any method accepts (they bound what bad
+// settings can allocate).
+constexpr int kMaxSynthesisFrames = 200000;
+constexpr int kMaxNeighborhood = 1000;
+constexpr int kMaxOverlapFrames = 2048;
+
 enum class Method { Pixel, Patch, Tile, Pca, Joint };
 enum class Weighting { Physical, Correlation };
 

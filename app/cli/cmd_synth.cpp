@@ -162,7 +162,7 @@ void add_method_options(CLI::App& command, SynthOptions& o) {
         ->check(CLI::NonNegativeNumber);
     command.add_option("--epsilon", s.epsilon, "draw among matches within (1 + eps) of the best (default 0.1)")
         ->check(CLI::NonNegativeNumber);
-    command.add_flag("--reference", s.reference, "pixel: brute-force scan (same output, slow; for checking)");
+    command.add_flag("--reference", s.brute_force, "pixel: brute-force scan (same output, slow; for checking)");
     command.add_option("--overlap", s.overlap, "patch/tile/pca: frames of overlap cut by the seam (default 20)")
         ->check(CLI::Range(1, kMaxOverlapFrames));
     command.add_option("--min-jump", s.min_jump, "patch: frames a clip must jump when matching itself (default 60)")

@@ -13,7 +13,7 @@ int DocumentState::find_clip(const std::string& path) const {
 bool operator==(const SynthesisSettings& a, const SynthesisSettings& b) {
     return a.method == b.method && a.frames == b.frames && a.seed == b.seed && a.neighborhood == b.neighborhood &&
            a.weighting == b.weighting && a.top_k == b.top_k && a.physical_radius == b.physical_radius &&
-           a.epsilon == b.epsilon && a.reference == b.reference && a.overlap == b.overlap && a.min_jump == b.min_jump &&
+           a.epsilon == b.epsilon && a.brute_force == b.brute_force && a.overlap == b.overlap && a.min_jump == b.min_jump &&
            a.patch_frames == b.patch_frames && a.blend == b.blend && a.stride_order == b.stride_order &&
            a.pca_coefficients == b.pca_coefficients && a.boundaries == b.boundaries && a.cleanup == b.cleanup;
 }

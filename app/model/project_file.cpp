@@ -39,7 +39,7 @@ std::string resolved_path(const std::string& stored, const fs::path& folder) {
 json project_settings_json(const SynthesisSettings& s) {
     json out = motex::settings_json(s);
     out.erase("boundaries");
-    out.erase("reference");
+    out.erase("brute_force");
     return out;
 }
 

@@ -301,7 +301,7 @@ PixelParams pixel_params(const SynthesisSettings& s) {
     p.top_k = s.top_k;
     p.physical_radius = s.physical_radius;
     p.epsilon = s.epsilon;
-    p.reference = s.reference;
+    p.reference = s.brute_force;
     p.seed = s.seed;
     return p;
 }

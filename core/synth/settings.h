@@ -33,7 +33,7 @@ struct SynthesisSettings {
     int top_k = 0;            // correlation weighting: only the k most correlated channels (0 = all)
     int physical_radius = 2;  // physical weighting: channels within this many columns
     double epsilon = 0.1;     // candidates within (1 + epsilon) of the best are drawn from
-    bool reference = false;   // pixel: brute-force scan (same output, for checking the fast path)
+    bool brute_force = false;  // pixel: the brute-force scan (same output, for checking the fast path)
 
     // patch, tile, pca joins (paper Sec. 3.2, 3.3)
     int overlap = 20;        // frames of overlap searched and cut in

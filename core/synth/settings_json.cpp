@@ -12,7 +12,7 @@ nlohmann::json settings_json(const SynthesisSettings& s) {
         {"top_k", s.top_k},
         {"physical_radius", s.physical_radius},
         {"epsilon", s.epsilon},
-        {"reference", s.reference},
+        {"brute_force", s.brute_force},
         {"overlap", s.overlap},
         {"min_jump", s.min_jump},
         {"patch_frames", s.patch_frames},

@@ -1,12 +1,16 @@
-// Method 5, joint (the pixel method on whole joints as quaternions), on real CMU walks.
+// The joint method (the pixel method on whole joints as quaternions), on real CMU walks.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <optional>
+#include <thread>
 
 #include "core/fk.h"
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"
 #include "core/synth/pixel.h"
+#include "core/synth/settings.h"
 #include "core/synth/texture.h"
 #include "support.h"
 
@@ -38,6 +42,17 @@ JointParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
     return p;
 }
 
+Result<MethodOutput> joint(const std::vector<Texture>& textures, const Skeleton& skeleton, const JointParams& params,
+                           RunControl& control) {
+    const std::vector<std::vector<Stride>> no_strides;
+    return synthesize_joint(MethodInput{skeleton, textures, no_strides}, params, control);
+}
+
+Result<MethodOutput> joint(const std::vector<Texture>& textures, const Skeleton& skeleton, const JointParams& params) {
+    RunControl control;
+    return joint(textures, skeleton, params, control);
+}
+
 double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
     return (column.tail(column.size() - 1) - column.head(column.size() - 1)).cwiseAbs().maxCoeff();
 }
@@ -47,17 +62,17 @@ double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
 TEST_CASE("joint rejects bad input", "[synth][joint]") {
     const Skeleton& skeleton = walk_motion().skeleton;
     const Texture& t = walk();
-    CHECK_FALSE(synthesize_joint({}, skeleton, params(1)).ok());
+    CHECK_FALSE(joint({}, skeleton, params(1)).ok());
     JointParams p = params(1);
     p.neighborhood = 0;
-    CHECK_FALSE(synthesize_joint({t}, skeleton, p).ok());
+    CHECK_FALSE(joint({t}, skeleton, p).ok());
     p = params(1);
     p.epsilon = std::nan("");
-    CHECK_FALSE(synthesize_joint({t}, skeleton, p).ok());
+    CHECK_FALSE(joint({t}, skeleton, p).ok());
 
     Texture short_clip = t;
     short_clip.values = t.values.topRows(10);
-    const Result<MethodOutput> too_short = synthesize_joint({short_clip}, skeleton, params(1));
+    const Result<MethodOutput> too_short = joint({short_clip}, skeleton, params(1));
     REQUIRE_FALSE(too_short.ok());
     CHECK(too_short.error().message.find("expected an input longer than the neighborhood") != std::string::npos);
 
@@ -66,7 +81,7 @@ TEST_CASE("joint rejects bad input", "[synth][joint]") {
     options.asf = test::mocap("cmu-amc/mocapPlayer/07-walk.asf");
     const Result<Motion> amc = load_motion(test::mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), options);
     REQUIRE(amc.ok());
-    const Result<MethodOutput> other = synthesize_joint({make_texture(*amc)}, skeleton, params(1));
+    const Result<MethodOutput> other = joint({make_texture(*amc)}, skeleton, params(1));
     REQUIRE_FALSE(other.ok());
     CHECK(other.error().message.find("to be a texture of the skeleton") != std::string::npos);
 }
@@ -105,7 +120,7 @@ TEST_CASE("joint grows a CMU walk that keeps walking", "[synth][joint]") {
     const Texture& in = walk();
     const Skeleton& skeleton = walk_motion().skeleton;
     for (Weighting weighting : {Weighting::Correlation, Weighting::Physical}) {
-        const Result<MethodOutput> out = synthesize_joint({in}, skeleton, params(5, weighting));
+        const Result<MethodOutput> out = joint({in}, skeleton, params(5, weighting));
         REQUIRE(out.ok());
         const MethodOutput& o = *out;
         INFO(o.notes.back());
@@ -159,12 +174,12 @@ TEST_CASE("joint is deterministic for a seed", "[synth][joint]") {
     const Skeleton& skeleton = walk_motion().skeleton;
     JointParams p = params(9);
     p.frames = 300;
-    const MethodOutput a = *synthesize_joint({walk()}, skeleton, p);
-    const MethodOutput b = *synthesize_joint({walk()}, skeleton, p);
+    const MethodOutput a = *joint({walk()}, skeleton, p);
+    const MethodOutput b = *joint({walk()}, skeleton, p);
     CHECK(a.values == b.values);
     CHECK(a.provenance.frame == b.provenance.frame);
     p.seed = 10;
-    const MethodOutput c = *synthesize_joint({walk()}, skeleton, p);
+    const MethodOutput c = *joint({walk()}, skeleton, p);
     CHECK(a.values != c.values);
 }
 
@@ -181,7 +196,7 @@ TEST_CASE("joint handles ASF joints with fewer than three rotation channels", "[
     }
     JointParams p = params(2);
     p.frames = 600;
-    const Result<MethodOutput> out = synthesize_joint(clips, first.skeleton, p);
+    const Result<MethodOutput> out = joint(clips, first.skeleton, p);
     REQUIRE(out.ok());
     CHECK(out->values.allFinite());
     // A 1-dof knee (ASF "rx") gets back exactly the source frame's angle.
@@ -197,4 +212,34 @@ TEST_CASE("joint handles ASF joints with fewer than three rotation channels", "[
         worst = std::max(worst, std::abs(out->values(t, knee_column) - clips[clip].values(frame, knee_column)));
     }
     CHECK(worst < 1e-6);
+}
+
+TEST_CASE("joint returns within 20 ms of a cancel", "[synth][joint][cancel]") {
+    // A run of the longest output (200000 frames) on a thread, cancelled from here after
+    // 100 ms: it sees the cancel at its next output frame (about half a millisecond).
+    JointParams p = params(1);
+    p.frames = kMaxSynthesisFrames;
+    RunControl control;
+    std::optional<Result<MethodOutput>> result;
+    std::chrono::steady_clock::time_point returned;
+    std::thread run([&] {
+        result.emplace(joint({walk()}, walk_motion().skeleton, p, control));
+        returned = std::chrono::steady_clock::now();
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // On a loaded machine the set-up may outlast the 100 ms: cancel once the frames run.
+    for (int i = 0; i < 10000 && control.progress() == 0.0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const double progress = control.progress();
+    const auto cancelled_at = std::chrono::steady_clock::now();
+    control.cancel();
+    run.join();
+    const double latency_ms = std::chrono::duration<double, std::milli>(returned - cancelled_at).count();
+    WARN("joint returned " << latency_ms << " ms after the cancel, at progress " << progress);
+    CHECK(progress > 0.0);
+    CHECK(progress < 1.0);
+    CHECK(latency_ms < 20.0);
+    REQUIRE(result.has_value());
+    REQUIRE_FALSE(result->ok());
+    CHECK(is_cancelled(result->error()));
 }

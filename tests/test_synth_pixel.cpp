@@ -1,10 +1,14 @@
-// Method 1, pixel (Efros-Leung per channel), on real CMU walks.
+// The pixel method (Efros-Leung per channel), on real CMU walks.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <optional>
+#include <thread>
 
 #include "core/io/motion_file.h"
 #include "core/synth/pixel.h"
+#include "core/synth/settings.h"
 #include "core/synth/texture.h"
 #include "support.h"
 
@@ -13,17 +17,31 @@ using namespace motex;
 namespace {
 
 // CMU 07_05 as BVH: frame 0 is the conversion's T-pose, the 517 walk frames follow.
-Texture walk_07_05() {
-    Result<Motion> m = load_motion(test::mocap("cmu-bvh/motion-viewer/07_05.bvh"));
-    REQUIRE(m.ok());
-    Motion walk = *m;
-    walk.frames = FrameImage(walk.frames.bottomRows(walk.frame_count() - 1));
-    return make_texture(walk);
+const Motion& walk_motion() {
+    static const Motion m = [] {
+        Result<Motion> loaded = load_motion(test::mocap("cmu-bvh/motion-viewer/07_05.bvh"));
+        REQUIRE(loaded.ok());
+        Motion walk = *loaded;
+        walk.frames = FrameImage(walk.frames.bottomRows(walk.frame_count() - 1));
+        return walk;
+    }();
+    return m;
 }
 
 const Texture& walk() {
-    static const Texture t = walk_07_05();
+    static const Texture t = make_texture(walk_motion());
     return t;
+}
+
+// The pixel method on textures of 07_05's skeleton (pixel reads no skeleton).
+Result<MethodOutput> pixel(const std::vector<Texture>& textures, const PixelParams& params, RunControl& control) {
+    const std::vector<std::vector<Stride>> no_strides;
+    return synthesize_pixel(MethodInput{walk_motion().skeleton, textures, no_strides}, params, control);
+}
+
+Result<MethodOutput> pixel(const std::vector<Texture>& textures, const PixelParams& params) {
+    RunControl control;
+    return pixel(textures, params, control);
 }
 
 double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
@@ -44,35 +62,35 @@ PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
 
 TEST_CASE("pixel rejects bad input", "[synth][pixel]") {
     const Texture& t = walk();
-    CHECK_FALSE(synthesize_pixel({}, params(1)).ok());
+    CHECK_FALSE(pixel({}, params(1)).ok());
     PixelParams p = params(1);
     p.neighborhood = 0;
-    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    CHECK_FALSE(pixel({t}, p).ok());
     p = params(1);
     p.epsilon = -0.5;
-    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    CHECK_FALSE(pixel({t}, p).ok());
     p = params(1);
     p.frames = 0;
-    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    CHECK_FALSE(pixel({t}, p).ok());
     p = params(1);
     p.threads = -1;
-    CHECK_FALSE(synthesize_pixel({t}, p).ok());
+    CHECK_FALSE(pixel({t}, p).ok());
 
     Texture short_clip = t;
     short_clip.values = t.values.topRows(20);  // not longer than the neighbourhood of 20
-    const Result<MethodOutput> too_short = synthesize_pixel({short_clip}, params(1));
+    const Result<MethodOutput> too_short = pixel({short_clip}, params(1));
     REQUIRE_FALSE(too_short.ok());
     CHECK(too_short.error().message.find("expected an input longer than the neighborhood") != std::string::npos);
 
     Texture fewer_columns = t;
     fewer_columns.values = t.values.leftCols(10);
-    const Result<MethodOutput> mismatch = synthesize_pixel({t, fewer_columns}, params(1));
+    const Result<MethodOutput> mismatch = pixel({t, fewer_columns}, params(1));
     REQUIRE_FALSE(mismatch.ok());
     CHECK(mismatch.error().message.find("expected every input to have 97 columns") != std::string::npos);
 
     Texture with_nan = t;
     with_nan.values(5, 5) = std::nan("");
-    CHECK_FALSE(synthesize_pixel({with_nan}, params(1)).ok());
+    CHECK_FALSE(pixel({with_nan}, params(1)).ok());
 }
 
 TEST_CASE("keep_top_k keeps the diagonal and the largest weights", "[synth][pixel]") {
@@ -99,7 +117,7 @@ TEST_CASE("pixel grows a CMU walk that keeps walking", "[synth][pixel]") {
     REQUIRE(in.column_count() == 97);
 
     for (Weighting weighting : {Weighting::Correlation, Weighting::Physical}) {
-        const Result<MethodOutput> out = synthesize_pixel({in}, params(7, weighting));
+        const Result<MethodOutput> out = pixel({in}, params(7, weighting));
         REQUIRE(out.ok());
         const MethodOutput& o = *out;
         INFO((weighting == Weighting::Physical ? "physical" : "correlation") << ": " << o.notes.front());
@@ -163,12 +181,12 @@ TEST_CASE("pixel is deterministic for a seed", "[synth][pixel]") {
     const Texture& in = walk();
     PixelParams p = params(3);
     p.frames = 400;
-    const MethodOutput a = *synthesize_pixel({in}, p);
-    const MethodOutput b = *synthesize_pixel({in}, p);
+    const MethodOutput a = *pixel({in}, p);
+    const MethodOutput b = *pixel({in}, p);
     CHECK(a.values == b.values);
     CHECK(a.provenance.frame == b.provenance.frame);
     p.seed = 4;
-    const MethodOutput c = *synthesize_pixel({in}, p);
+    const MethodOutput c = *pixel({in}, p);
     CHECK(a.values != c.values);
 }
 
@@ -182,9 +200,9 @@ TEST_CASE("pixel fast path makes the brute-force scan's choices", "[synth][pixel
             p.frames = weighting == Weighting::Physical ? 160 : 70;
             p.neighborhood = 8;
             p.max_run = 12;
-            const MethodOutput fast = *synthesize_pixel({in}, p);
-            p.reference = true;
-            const MethodOutput slow = *synthesize_pixel({in}, p);
+            const MethodOutput fast = *pixel({in}, p);
+            p.brute_force = true;
+            const MethodOutput slow = *pixel({in}, p);
             INFO("seed " << seed << (weighting == Weighting::Physical ? " physical" : " correlation"));
             CHECK(fast.provenance.frame == slow.provenance.frame);
             CHECK(fast.provenance.clip == slow.provenance.clip);
@@ -205,9 +223,9 @@ TEST_CASE("pixel fast path makes the brute-force scan's choices over several cli
     p.frames = 90;
     p.neighborhood = 8;
     p.max_run = 12;
-    const MethodOutput fast = *synthesize_pixel({in, part}, p);
-    p.reference = true;
-    const MethodOutput slow = *synthesize_pixel({in, part}, p);
+    const MethodOutput fast = *pixel({in, part}, p);
+    p.brute_force = true;
+    const MethodOutput slow = *pixel({in, part}, p);
     CHECK(fast.provenance.frame == slow.provenance.frame);
     CHECK(fast.provenance.clip == slow.provenance.clip);
     CHECK(fast.values == slow.values);
@@ -227,7 +245,7 @@ TEST_CASE("pixel draws from several clips of one skeleton", "[synth][pixel]") {
     }
     PixelParams p = params(11);
     p.frames = 900;
-    const Result<MethodOutput> out = synthesize_pixel(clips, p);
+    const Result<MethodOutput> out = pixel(clips, p);
     REQUIRE(out.ok());
     std::vector<int> used(clips.size(), 0);
     for (Eigen::Index i = 0; i < out->provenance.clip.size(); ++i) ++used[out->provenance.clip.data()[i]];
@@ -245,10 +263,10 @@ TEST_CASE("pixel fast path gives the same output on one thread and on several", 
         PixelParams p = params(5, weighting);
         p.frames = 300;
         p.threads = 1;
-        const MethodOutput one = *synthesize_pixel({in}, p);
+        const MethodOutput one = *pixel({in}, p);
         for (int threads : {2, 3}) {
             p.threads = threads;
-            const MethodOutput many = *synthesize_pixel({in}, p);
+            const MethodOutput many = *pixel({in}, p);
             INFO(threads << " threads, " << (weighting == Weighting::Physical ? "physical" : "correlation"));
             CHECK(many.provenance.frame == one.provenance.frame);
             CHECK(many.provenance.clip == one.provenance.clip);
@@ -257,4 +275,34 @@ TEST_CASE("pixel fast path gives the same output on one thread and on several", 
         }
         CHECK(one.seams.size() > 5);
     }
+}
+
+TEST_CASE("pixel returns within 20 ms of a cancel", "[synth][pixel][cancel]") {
+    // A run of the longest output (200000 frames, minutes of work) on a thread, cancelled from
+    // here after 100 ms: it sees the cancel at its next output frame (tens of microseconds).
+    PixelParams p = params(1);
+    p.frames = kMaxSynthesisFrames;
+    RunControl control;
+    std::optional<Result<MethodOutput>> result;
+    std::chrono::steady_clock::time_point returned;
+    std::thread run([&] {
+        result.emplace(pixel({walk()}, p, control));
+        returned = std::chrono::steady_clock::now();
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    // On a loaded machine the set-up may outlast the 100 ms: cancel once the frames run.
+    for (int i = 0; i < 10000 && control.progress() == 0.0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const double progress = control.progress();
+    const auto cancelled_at = std::chrono::steady_clock::now();
+    control.cancel();
+    run.join();
+    const double latency_ms = std::chrono::duration<double, std::milli>(returned - cancelled_at).count();
+    WARN("pixel (fast path) returned " << latency_ms << " ms after the cancel, at progress " << progress);
+    CHECK(progress > 0.0);
+    CHECK(progress < 1.0);
+    CHECK(latency_ms < 20.0);
+    REQUIRE(result.has_value());
+    REQUIRE_FALSE(result->ok());
+    CHECK(is_cancelled(result->error()));
 }

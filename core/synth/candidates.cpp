@@ -5,16 +5,6 @@
 
 namespace motex {
 
-namespace {
-constexpr int kMaxNeighborhood = 1000;
-constexpr int kMaxFrames = 10'000'000;
-}  // namespace
-
-std::size_t draw_index(std::mt19937_64& rng, std::size_t count) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    return std::min(count - 1, static_cast<std::size_t>(u * static_cast<double>(count)));
-}
-
 StackedInputs stack_inputs(const std::vector<Texture>& inputs) {
     StackedInputs s;
     const int columns = inputs.empty() ? 0 : inputs.front().column_count();
@@ -58,14 +48,14 @@ Candidates list_candidates(const StackedInputs& stacked, int neighborhood) {
     return c;
 }
 
-int draw_seed_start(std::mt19937_64& rng, const StackedInputs& stacked, int block) {
+int draw_seed_start(Random& random, const StackedInputs& stacked, int block) {
     std::vector<int> starts;
     for (std::size_t clip = 0; clip < stacked.clip_offset.size(); ++clip) {
         const int first = stacked.clip_offset[clip];
         const int end = clip + 1 < stacked.clip_offset.size() ? stacked.clip_offset[clip + 1] : stacked.row_count();
         for (int r = first; r + block <= end; ++r) starts.push_back(r);
     }
-    return starts[draw_index(rng, starts.size())];
+    return starts[random.index(starts.size())];
 }
 
 int run_limit(int max_run, double fps) {
@@ -96,17 +86,6 @@ std::pair<int, int> ReplayGuard::banned(const Candidates& candidates, const Stac
         return {s.first_candidate + (lo - s.first_row), s.first_candidate + (hi - s.first_row)};
     }
     return {0, 0};
-}
-
-std::string check_search_params(int frames, int neighborhood, double epsilon, int top_k, int physical_radius,
-                                int max_run) {
-    if (frames < 1 || frames > kMaxFrames) return "expected an output length in [1, 10000000] frames";
-    if (neighborhood < 1 || neighborhood > kMaxNeighborhood) return "expected a neighborhood in [1, 1000] frames";
-    if (!(epsilon >= 0.0) || !std::isfinite(epsilon)) return "expected epsilon >= 0";
-    if (top_k < 0) return "expected top_k >= 0";
-    if (physical_radius < 0) return "expected physical_radius >= 0";
-    if (max_run < 0) return "expected max_run >= 0";
-    return {};
 }
 
 }  // namespace motex

@@ -1,23 +1,16 @@
 #pragma once
-// What the per-sample searches of the pixel method (core/synth/pixel.h) and the joint method
-// (core/synth/joint.h) share: the inputs stacked into one frame list, the candidate frames
-// (input frames with a whole neighbourhood before them in their own clip), the seeded draws,
-// and the run limit that keeps a channel from replaying the input verbatim.
-#include <cstdint>
-#include <random>
-#include <string>
+// The pieces of the per-sample search (core/synth/sample_search.h) of the pixel and joint
+// methods: the inputs stacked into one frame list, the candidate frames (input frames with a
+// whole neighbourhood before them in their own clip), the seed block's draw, and the run
+// limit that keeps a channel from replaying the input verbatim.
+#include <Eigen/Core>
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/random.h"
 #include "core/synth/texture.h"
 
 namespace motex {
-
-// Uniform index in [0, count) from 53 random bits: the same on every standard library.
-// count must be > 0.
-std::size_t draw_index(std::mt19937_64& rng, std::size_t count);
 
 // The input clips one after another: stacked row r is frame r - clip_offset[row_clip[r]] of
 // clip row_clip[r].
@@ -45,16 +38,16 @@ struct CandidateSegment {
 
 // The frames a search may copy: every frame with `neighborhood` frames before it in its clip.
 struct Candidates {
-    std::vector<int> row;                   // stacked row of candidate k, increasing
-    std::vector<int> of_row;                // stacked row -> its candidate, or -1 (every stacked row)
+    std::vector<int> row;                    // stacked row of candidate k, increasing
+    std::vector<int> of_row;                 // stacked row -> its candidate, or -1 (every stacked row)
     std::vector<CandidateSegment> segments;  // one per clip longer than the neighbourhood
     int count() const { return static_cast<int>(row.size()); }
 };
 Candidates list_candidates(const StackedInputs& stacked, int neighborhood);
 
 // The stacked row where the seed block starts: every start where `block` consecutive frames
-// fit in one clip is equally likely (one draw from rng). Some clip must be >= block frames.
-int draw_seed_start(std::mt19937_64& rng, const StackedInputs& stacked, int block);
+// fit in one clip is equally likely (one draw). Some clip must be >= block frames.
+int draw_seed_start(Random& random, const StackedInputs& stacked, int block);
 
 // The run limit: max_run when > 0, else half a second at `fps` (at least one frame).
 int run_limit(int max_run, double fps);
@@ -78,10 +71,5 @@ private:
     int m_clip = -1;
     int m_frames_left = 0;
 };
-
-// The checks both methods make on their common parameters: empty when they are in range,
-// else the problem ("expected ...").
-std::string check_search_params(int frames, int neighborhood, double epsilon, int top_k, int physical_radius,
-                                int max_run);
 
 }  // namespace motex

@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <string>
+#include <utility>
 
 #include "core/fk.h"
-#include "core/synth/candidates.h"
 #include "core/synth/pixel.h"
+#include "core/synth/sample_search.h"
 
 namespace motex {
 
@@ -64,85 +64,119 @@ Eigen::MatrixXi tree_steps(const Skeleton& skeleton) {
     return d;
 }
 
-std::string check_inputs(const std::vector<Texture>& inputs, const Skeleton& skeleton, const JointParams& p) {
-    if (inputs.empty()) return "expected at least one input texture";
-    if (std::string problem =
-            check_search_params(p.frames, p.neighborhood, p.epsilon, p.top_k, p.physical_radius, p.max_run);
-        !problem.empty())
-        return problem;
+SampleSearchParams search_params(const JointParams& p) {
+    return SampleSearchParams{p.frames, p.neighborhood, p.epsilon, p.max_run, p.seed};
+}
+
+Status check_inputs(const std::vector<Texture>& inputs, const Skeleton& skeleton, const JointParams& p) {
+    if (Status checked = check_search_params(search_params(p), p.top_k, p.physical_radius); !checked) return checked;
+    if (Status checked = check_search_inputs(inputs, p.neighborhood); !checked) return checked;
     const std::vector<TextureColumn> expected = texture_columns(skeleton, inputs.front().root_joint);
-    bool long_enough = false;
     for (std::size_t c = 0; c < inputs.size(); ++c) {
         const Texture& t = inputs[c];
         if (t.column_count() != static_cast<int>(expected.size()) || t.root_joint != inputs.front().root_joint)
-            return "expected input " + std::to_string(c + 1) + " to be a texture of the skeleton (" +
-                   std::to_string(expected.size()) + " columns)";
+            return engine_error("expected input " + std::to_string(c + 1) + " to be a texture of the skeleton (" +
+                                std::to_string(expected.size()) + " columns)");
         for (std::size_t k = 0; k < expected.size(); ++k)
             if (t.columns[k].joint != expected[k].joint || t.columns[k].motion_column != expected[k].motion_column ||
                 t.columns[k].root_delta != expected[k].root_delta)
-                return "expected input " + std::to_string(c + 1) + " column " + std::to_string(k) +
-                       " to match the skeleton";
-        if (!t.values.allFinite()) return "expected finite values in input " + std::to_string(c + 1);
-        if (t.frame_count() > p.neighborhood) long_enough = true;
+                return engine_error("expected input " + std::to_string(c + 1) + " column " + std::to_string(k) +
+                                    " to match the skeleton");
     }
-    if (!long_enough)
-        return "expected an input longer than the neighborhood (" + std::to_string(p.neighborhood) + " frames)";
-    return {};
+    return Ok{};
 }
 
-class JointSynthesizer {
-public:
-    JointSynthesizer(const std::vector<Texture>& inputs, const Skeleton& skeleton, const JointParams& params)
-        : m_inputs(inputs),
-          m_skeleton(skeleton),
-          m_p(params),
-          m_n(params.neighborhood),
-          m_columns(inputs.front().column_count()),
-          m_rng(params.seed) {}
+std::vector<std::vector<int>> columns_of(const std::vector<JointUnit>& units) {
+    std::vector<std::vector<int>> columns;
+    columns.reserve(units.size());
+    for (const JointUnit& unit : units) columns.push_back(unit.columns);
+    return columns;
+}
 
-    MethodOutput run() {
-        m_units = joint_units(m_skeleton, m_inputs.front().columns);
-        m_unit_count = static_cast<int>(m_units.size());
-        m_in = stack_inputs(m_inputs);
+// The joint distance: per unit, the Gaussian-weighted window sum of its per-sample distances
+// (unit_distance), combined across units by the unit weights.
+class JointDistance final : public SampleDistance {
+public:
+    JointDistance(const SampleSearch& search, const std::vector<Texture>& inputs, const Skeleton& skeleton,
+                  std::vector<JointUnit> units, const JointParams& params)
+        : m_in(search.inputs()),
+          m_candidates(search.candidates()),
+          m_columns(inputs.front().columns),
+          m_skeleton(skeleton),
+          m_units(std::move(units)),
+          m_unit_count(static_cast<int>(m_units.size())),
+          m_params(params),
+          m_n(params.neighborhood),
+          m_lag_weights(gaussian_lag_weights(params.neighborhood)),
+          m_max_run(search.run_limit()) {
         make_rotations();
-        make_weights();
-        m_cand = list_candidates(m_in, m_n);
-        m_g = gaussian_lag_weights(m_n);
-        m_max_run = run_limit(m_p.max_run, m_inputs.front().fps);
-        m_out.values.resize(m_p.frames, m_columns);
-        m_out.provenance.resize(m_p.frames, m_columns);
-        m_out_source.setConstant(m_p.frames, m_unit_count, -1);
-        m_source.assign(static_cast<std::size_t>(m_unit_count), -1);
-        m_run.assign(static_cast<std::size_t>(m_unit_count), 0);
-        m_guard.assign(static_cast<std::size_t>(m_unit_count), ReplayGuard{});
-        const int rows = m_in.row_count();
-        m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(rows, m_unit_count));
-        place_seed_block();
-        const int candidates = m_cand.count();
-        m_E.resize(candidates, m_unit_count);
-        m_D.resize(candidates, m_unit_count);
-        m_wt = m_weights.transpose();
-        for (int t = m_n; t < m_p.frames; ++t) synthesize_frame(t);
-        m_out.notes.push_back(
+        make_weights(inputs);
+        m_weights_transposed = m_weights.transpose();
+        m_out_source.setConstant(params.frames, m_unit_count, -1);
+        m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(m_in.row_count(), m_unit_count));
+        m_unit_windows.resize(m_candidates.count(), m_unit_count);
+        m_distances.resize(m_candidates.count(), m_unit_count);
+    }
+
+    void find_picks(const SearchFrame& frame, FramePicks& picks) override {
+        window_distances(frame.t);
+        const int candidates = m_candidates.count();
+        for (int u = 0; u < m_unit_count; ++u) {
+            const auto [ban_begin, ban_end] = frame.banned[u];
+            const double* d = m_distances.col(u).data();
+            double best = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < candidates; ++k)
+                if ((k < ban_begin || k >= ban_end) && d[k] < best) best = d[k];
+            const double threshold = (1.0 + m_params.epsilon) * best;
+            std::vector<int>& of = picks.of[u];
+            of.clear();
+            for (int k = 0; k < candidates; ++k)
+                if ((k < ban_begin || k >= ban_end) && d[k] <= threshold) of.push_back(k);
+        }
+    }
+
+    void copy_seed_frame(TextureMatrix& values, int t, int row) override {
+        values.row(t) = m_in.raw.row(row);
+        m_out_source.row(t).setConstant(row);
+    }
+
+    // Position columns as they are, rotations through the quaternion back to Euler angles near
+    // frame t-1's.
+    void write_sample(TextureMatrix& values, int t, int u, int row) override {
+        const JointUnit& unit = m_units[u];
+        m_out_source(t, u) = row;
+        if (!unit.rotation) {
+            for (int c : unit.columns) values(t, c) = m_in.raw(row, c);
+            return;
+        }
+        const Joint& joint = m_skeleton.joints[unit.joint];
+        m_hint.assign(joint.channels.size(), 0.0);
+        for (int c : unit.columns) m_hint[m_columns[c].motion_column - joint.first_column] = values(t - 1, c);
+        m_angles = m_hint;
+        set_rotation_channels(joint, m_quats[u][row], m_hint, m_angles);
+        for (int c : unit.columns) values(t, c) = m_angles[m_columns[c].motion_column - joint.first_column];
+    }
+
+    void frame_written(int t) override { record_pairs(t); }
+
+    void describe(std::vector<std::string>& notes) const {
+        notes.push_back(
             "joint: n=" + std::to_string(m_n) + ", " + std::to_string(m_unit_count) + " units, " +
-            (m_p.weighting == Weighting::Physical ? "physical (tree steps)" : "RV-coefficient weights") + ", max run " +
-            std::to_string(m_max_run) + " frames");
-        return std::move(m_out);
+            (m_params.weighting == Weighting::Physical ? "physical (tree steps)" : "RV-coefficient weights") +
+            ", max run " + std::to_string(m_max_run) + " frames");
     }
 
 private:
     // The quaternions of the rotation units for every stacked row, and each unit's spread.
     void make_rotations() {
         const int rows = m_in.row_count();
-        // Quaternions of the rotation units, frame by frame.
         std::vector<double> frame(static_cast<std::size_t>(m_skeleton.channel_count()), 0.0);
         m_quats.assign(static_cast<std::size_t>(m_unit_count), std::vector<Quat>());
         for (int u = 0; u < m_unit_count; ++u)
             if (m_units[u].rotation) m_quats[u].resize(static_cast<std::size_t>(rows));
-        const std::vector<TextureColumn>& cols = m_inputs.front().columns;
         for (int r = 0; r < rows; ++r) {
-            for (int c = 0; c < m_columns; ++c)
-                if (cols[c].motion_column >= 0) frame[cols[c].motion_column] = m_in.raw(r, c);
+            for (int c = 0; c < static_cast<int>(m_columns.size()); ++c)
+                if (m_columns[c].motion_column >= 0) frame[m_columns[c].motion_column] = m_in.raw(r, c);
             for (int u = 0; u < m_unit_count; ++u)
                 if (m_units[u].rotation)
                     m_quats[u][r] =
@@ -150,29 +184,28 @@ private:
         }
         // Each unit's spread, so that its distances are in units of its own variation.
         m_spread.resize(m_unit_count);
-        m_mean_rotation.resize(static_cast<std::size_t>(m_unit_count));
         for (int u = 0; u < m_unit_count; ++u) {
             double spread = static_cast<double>(m_units[u].columns.size());
             if (m_units[u].rotation) {
-                m_mean_rotation[u] = mean_rotation(m_quats[u]);
+                const Quat mean = mean_rotation(m_quats[u]);
                 double sum = 0.0;
-                for (const Quat& q : m_quats[u]) sum += std::pow(geodesic_angle(q, m_mean_rotation[u]), 2);
+                for (const Quat& q : m_quats[u]) sum += std::pow(geodesic_angle(q, mean), 2);
                 spread = rows > 0 ? sum / rows : 0.0;
             }
             m_spread(u) = spread > 1e-18 ? spread : 1.0;
         }
     }
 
-    void make_weights() {
-        if (m_p.weighting == Weighting::Physical) {
+    void make_weights(const std::vector<Texture>& inputs) {
+        if (m_params.weighting == Weighting::Physical) {
             const Eigen::MatrixXi steps = tree_steps(m_skeleton);
             m_weights.setZero(m_unit_count, m_unit_count);
             for (int u = 0; u < m_unit_count; ++u)
                 for (int v = 0; v < m_unit_count; ++v)
-                    if (steps(m_units[u].joint, m_units[v].joint) <= m_p.physical_radius) m_weights(u, v) = 1.0;
+                    if (steps(m_units[u].joint, m_units[v].joint) <= m_params.physical_radius) m_weights(u, v) = 1.0;
             return;
         }
-        m_weights = keep_top_k(joint_rv_coefficients(m_inputs, m_skeleton, m_units), m_p.top_k);
+        m_weights = keep_top_k(joint_rv_coefficients(inputs, m_skeleton, m_units), m_params.top_k);
     }
 
     // Distance of unit u between input rows a and b.
@@ -197,121 +230,39 @@ private:
         }
     }
 
-    void place_seed_block() {
-        const int start = draw_seed_start(m_rng, m_in, m_n);
-        const int block = std::min(m_n, m_p.frames);
-        for (int t = 0; t < block; ++t) {
-            for (int c = 0; c < m_columns; ++c) m_out.values(t, c) = m_in.raw(start + t, c);
-            for (int u = 0; u < m_unit_count; ++u) set_provenance(t, u, start + t);
-            record_pairs(t);
-        }
-        std::fill(m_run.begin(), m_run.end(), block);
-        std::fill(m_source.begin(), m_source.end(), start + block - 1);
-        m_out.notes.push_back("seed block: clip " + std::to_string(m_in.row_clip[start]) + " frame " +
-                              std::to_string(m_in.frame_of(start)));
-    }
-
-    void set_provenance(int t, int u, int row) {
-        m_out_source(t, u) = row;
-        for (int c : m_units[u].columns) {
-            m_out.provenance.clip(t, c) = m_in.row_clip[row];
-            m_out.provenance.frame(t, c) = m_in.frame_of(row);
-        }
-    }
-
+    // Per candidate and unit the window sum over the n frames before t, then weighted across units.
     void window_distances(int t) {
-        m_E.setZero();
+        m_unit_windows.setZero();
         for (int i = 1; i <= m_n; ++i) {
             const Eigen::MatrixXd& pairs = m_pair_ring[static_cast<std::size_t>((t - i) % m_n)];
-            for (const CandidateSegment& s : m_cand.segments)
-                m_E.middleRows(s.first_candidate, s.length) += m_g[i - 1] * pairs.middleRows(s.first_row - i, s.length);
+            for (const CandidateSegment& s : m_candidates.segments)
+                m_unit_windows.middleRows(s.first_candidate, s.length) +=
+                    m_lag_weights[i - 1] * pairs.middleRows(s.first_row - i, s.length);
         }
-        m_D.noalias() = m_E * m_wt;
+        m_distances.noalias() = m_unit_windows * m_weights_transposed;
     }
 
-    void synthesize_frame(int t) {
-        window_distances(t);
-        const int candidates = m_cand.count();
-        bool jumped = false;
-        std::vector<int> chosen(static_cast<std::size_t>(m_unit_count));
-        for (int u = 0; u < m_unit_count; ++u) {
-            const auto [ex_begin, ex_end] = m_guard[u].banned(m_cand, m_in, m_source[u], m_run[u], m_max_run, m_n);
-            const double* d = m_D.col(u).data();
-            double best = std::numeric_limits<double>::infinity();
-            for (int k = 0; k < candidates; ++k)
-                if ((k < ex_begin || k >= ex_end) && d[k] < best) best = d[k];
-            const double threshold = (1.0 + m_p.epsilon) * best;
-            m_picks.clear();
-            for (int k = 0; k < candidates; ++k)
-                if ((k < ex_begin || k >= ex_end) && d[k] <= threshold) m_picks.push_back(k);
-            const int row = m_cand.row[m_picks[draw_index(m_rng, m_picks.size())]];
-            const bool continues = row == m_source[u] + 1 && m_in.row_clip[row] == m_in.row_clip[m_source[u]];
-            m_run[u] = continues ? m_run[u] + 1 : 1;
-            jumped = jumped || !continues;
-            chosen[u] = row;
-        }
-        for (int u = 0; u < m_unit_count; ++u) {
-            m_source[u] = chosen[u];
-            write_unit(t, u, chosen[u]);
-        }
-        record_pairs(t);
-        if (jumped) m_out.seams.push_back(t);
-    }
-
-    // Copies unit u's sample of input row `row` into output frame t: position columns as
-    // they are, rotations through the quaternion back to Euler angles near frame t-1's.
-    void write_unit(int t, int u, int row) {
-        const JointUnit& unit = m_units[u];
-        set_provenance(t, u, row);
-        if (!unit.rotation) {
-            for (int c : unit.columns) m_out.values(t, c) = m_in.raw(row, c);
-            return;
-        }
-        const Joint& joint = m_skeleton.joints[unit.joint];
-        const std::vector<TextureColumn>& cols = m_inputs.front().columns;
-        m_hint.assign(joint.channels.size(), 0.0);
-        for (int c : unit.columns) m_hint[cols[c].motion_column - joint.first_column] = m_out.values(t - 1, c);
-        m_angles = m_hint;
-        set_rotation_channels(joint, m_quats[u][row], m_hint, m_angles);
-        for (int c : unit.columns) m_out.values(t, c) = m_angles[cols[c].motion_column - joint.first_column];
-    }
-
-    const std::vector<Texture>& m_inputs;
+    const StackedInputs& m_in;
+    const Candidates& m_candidates;
+    const std::vector<TextureColumn>& m_columns;
     const Skeleton& m_skeleton;
-    JointParams m_p;
-    int m_n;
-    int m_columns;
-    std::mt19937_64 m_rng;
-    int m_unit_count = 0;
-    int m_max_run = 1;
     std::vector<JointUnit> m_units;
-    StackedInputs m_in;
-    Candidates m_cand;
-    std::vector<int> m_source, m_run, m_picks;
-    std::vector<ReplayGuard> m_guard;  // per unit
-    std::vector<double> m_hint, m_angles;  // write_unit's scratch: one joint's channels
-    Eigen::MatrixXd m_weights, m_wt, m_E, m_D;
-    Eigen::VectorXd m_g, m_spread;
-    std::vector<std::vector<Quat>> m_quats;
-    std::vector<Quat> m_mean_rotation;
+    int m_unit_count;
+    JointParams m_params;
+    int m_n;
+    Eigen::VectorXd m_lag_weights;
+    int m_max_run;
+    Eigen::MatrixXd m_weights, m_weights_transposed;  // units x units
+    Eigen::MatrixXd m_unit_windows;                   // candidates x units: window sums per unit
+    Eigen::MatrixXd m_distances;                      // candidates x units: weighted across units
+    Eigen::VectorXd m_spread;
+    std::vector<std::vector<Quat>> m_quats;    // per rotation unit, per stacked row
     std::vector<Eigen::MatrixXd> m_pair_ring;  // [t % n]: input rows x units
     Eigen::MatrixXi m_out_source;              // output frames x units: input row copied
-    MethodOutput m_out;
+    std::vector<double> m_hint, m_angles;      // write_sample's scratch: one joint's channels
 };
 
 }  // namespace
-
-JointParams joint_params(const SynthesisSettings& s) {
-    JointParams p;
-    p.frames = s.frames;
-    p.neighborhood = s.neighborhood;
-    p.weighting = s.weighting;
-    p.top_k = s.top_k;
-    p.physical_radius = s.physical_radius;
-    p.epsilon = s.epsilon;
-    p.seed = s.seed;
-    return p;
-}
 
 std::vector<JointUnit> joint_units(const Skeleton& skeleton, const std::vector<TextureColumn>& columns) {
     std::vector<JointUnit> units;
@@ -378,12 +329,15 @@ Eigen::MatrixXd joint_rv_coefficients(const std::vector<Texture>& inputs, const 
     return rv;
 }
 
-Result<MethodOutput> synthesize_joint(const std::vector<Texture>& inputs, const Skeleton& skeleton,
-                                      const JointParams& params) {
-    if (std::string problem = check_inputs(inputs, skeleton, params); !problem.empty())
-        return make_error("", "joint: " + problem);
-    JointSynthesizer synth(inputs, skeleton, params);
-    return synth.run();
+Result<MethodOutput> synthesize_joint(const MethodInput& input, const JointParams& params, RunControl& control) {
+    if (Status checked = check_inputs(input.textures, input.skeleton, params); !checked)
+        return engine_error("joint: " + checked.error().message);
+    std::vector<JointUnit> units = joint_units(input.skeleton, input.textures.front().columns);
+    SampleSearch search(input.textures, columns_of(units), search_params(params));
+    JointDistance distance(search, input.textures, input.skeleton, std::move(units), params);
+    Result<MethodOutput> out = search.run(distance, control);
+    if (out) distance.describe(out->notes);
+    return out;
 }
 
 }  // namespace motex

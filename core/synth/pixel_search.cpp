@@ -1,14 +1,13 @@
 #include "core/synth/pixel_search.h"
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numeric>
-#include <system_error>
 #include <thread>
+
+#include "core/thread_pool.h"
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -81,145 +80,40 @@ struct FastPixelSearch::Block {
 
 // One thread's scratch and its findings over the blocks it took this frame. Each block goes
 // through the whole cascade before the next (its sums stay in registers and the first-level
-// cache); the part's bounds tighten as its blocks finish.
-struct FastPixelSearch::Part {
-    std::uint32_t frame = 0;  // the frame the findings are of (frames count from 1)
+// cache); the scratch's bounds tighten as its blocks finish.
+struct FastPixelSearch::ThreadScratch {
+    std::uint32_t frame = 0;                                // the frame the findings are of (frames count from 1)
     Eigen::Matrix<float, kBlockRows, Eigen::Dynamic> E, L;  // one block: rows x channel slots, rows x targets
-    std::vector<int> searched;   // this frame's targets not settled
-    std::vector<int> alive;      // this block's targets that may still pick one of its rows
-    std::vector<float> bound;    // per target: a block row whose partial sum is above is no pick
-    std::vector<float> collect;  // per target: a row at or below may be a pick (goes to near)
-    std::vector<float> lowest;   // per target: the lowest fast distance so far
+    std::vector<int> searched;                              // this frame's targets not settled
+    std::vector<int> alive;                                 // this block's targets that may still pick one of its rows
+    std::vector<float> bound;           // per target: a block row whose partial sum is above is no pick
+    std::vector<float> collect;         // per target: a row at or below may be a pick (goes to near)
+    std::vector<float> lowest;          // per target: the lowest fast distance so far
     std::vector<int> lowest_candidate;  // per target: where (-1: none)
     std::vector<std::vector<std::pair<int, float>>> near;  // per target: (candidate, fast D) near the best
-    long long rows_kept = 0;     // rows that went through every stage this frame
+    long long rows_kept = 0;                               // rows that went through every stage this frame
     // Per four of targets (make_groups), this frame: its targets not settled, and their highest bound.
     std::vector<std::array<int, 4>> group_live;
     std::vector<int> group_count;
     std::vector<float> group_bound;
 };
 
-namespace {
-
-// A frame's hand-over is due again in tens of microseconds; a futex wake-up can take as long
-// (more in a virtual machine), so a waiting thread spins a little before it sleeps.
-template <class Busy>
-void spin_while(Busy busy) {
-    for (int i = 0; i < 20000 && busy(); ++i) {
-#if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
-#endif
-    }
-}
-
-}  // namespace
-
-// The blocks of one frame, taken one at a time by whichever threads are running, so a thread
-// the system has paused holds the frame up by at most the block it took, not by a fixed share.
-// Each take is tagged with the frame: a thread that wakes late cannot take a block of the next.
-// (The merge stays on the caller's thread: spread over the threads as well, after a second
-// wait for every block, it made 2 threads slower on a loaded machine.)
-class FastPixelSearch::BlockQueue {
-public:
-    explicit BlockQueue(int blocks) : m_blocks(static_cast<std::uint64_t>(blocks)) {}
-
-    // Before the threads are woken for the frame.
-    void open(std::uint32_t frame) { m_ticket.store(std::uint64_t{frame} << 32); }
-    std::uint32_t frame() const { return static_cast<std::uint32_t>(m_ticket.load() >> 32); }
-
-    // The next block of `frame`, or -1 when it has none left (or is over).
-    int take(std::uint32_t frame) {
-        std::uint64_t ticket = m_ticket.load();
-        for (;;) {
-            if ((ticket >> 32) != frame || (ticket & 0xffffffffu) >= m_blocks) return -1;
-            if (m_ticket.compare_exchange_weak(ticket, ticket + 1)) return static_cast<int>(ticket & 0xffffffffu);
-        }
-    }
-
-    // A thread is inside from before its first take to after its last block: the frame is
-    // done when none is inside and no block is left.
-    void enter() { m_inside.fetch_add(1); }
-    void leave() {
-        if (m_inside.fetch_sub(1) == 1) m_inside.notify_all();
-    }
-    void wait_until_empty() {
-        spin_while([&] { return m_inside.load() != 0; });
-        for (int inside = m_inside.load(); inside != 0; inside = m_inside.load()) m_inside.wait(inside);
-    }
-
-private:
-    const std::uint64_t m_blocks;
-    std::atomic<std::uint64_t> m_ticket{0};  // frame << 32 | next block
-    std::atomic<int> m_inside{0};
-};
-
-// Runs job(part) on threads 1..parts-1 at each wake(), threads kept alive between frames (a
-// frame's work is tens of microseconds: starting threads per frame would cost more).
-class FastPixelSearch::Workers {
-public:
-    ~Workers() { stop(); }
-
-    // False (and no threads left) when the system refuses a thread: the caller runs alone.
-    bool start(int parts, std::function<void(int)> job) {
-        m_job = std::move(job);
-        try {
-            for (int part = 1; part < parts; ++part) m_threads.emplace_back([this, part] { serve(part); });
-        } catch (const std::system_error&) {
-            stop();
-            return false;
-        }
-        return true;
-    }
-
-    void wake() {
-        m_generation.fetch_add(1);
-        m_generation.notify_all();
-    }
-
-private:
-    void serve(int part) {
-        unsigned seen = 0;
-        for (;;) {
-            spin_while([&] { return m_generation.load(std::memory_order_acquire) == seen; });
-            // A futex wait only when the spin ran out: wait() registers as a waiter even when it
-            // returns at once, and a registered waiter makes the next wake() a system call.
-            if (m_generation.load() == seen) m_generation.wait(seen);
-            seen = m_generation.load();
-            if (m_stop.load()) return;
-            m_job(part);
-        }
-    }
-
-    void stop() {
-        m_stop.store(true);
-        m_generation.fetch_add(1);
-        m_generation.notify_all();
-        for (std::thread& t : m_threads) t.join();
-        m_threads.clear();
-    }
-
-    std::function<void(int)> m_job;
-    std::vector<std::thread> m_threads;
-    std::atomic<unsigned> m_generation{0};
-    std::atomic<bool> m_stop{false};
-};
-
-FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_s(std::move(setup)) {
-    m_n = static_cast<int>(m_s.lag_weights.size());
-    m_columns = static_cast<int>(m_s.inputs->z.cols());
-    m_candidates = m_s.candidates->count();
+FastPixelSearch::FastPixelSearch(SearchSetup setup) : m_setup(std::move(setup)) {
+    m_n = static_cast<int>(m_setup.lag_weights.size());
+    m_columns = static_cast<int>(m_setup.inputs->z.cols());
+    m_candidates = m_setup.candidates->count();
     order_channels();
     precompute_window_squares();
     make_weights();
     make_groups();
-    make_parts();
+    make_scratch();
     m_cache.resize(m_columns, m_candidates);
     m_stamp.setConstant(m_columns, m_candidates, -1);
     m_A.resize(static_cast<Eigen::Index>(m_varying.size()));
     m_coef.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_coef_reversed.resize(m_n, static_cast<Eigen::Index>(m_varying.size()));
     m_margin.setZero(m_columns);
-    m_g_reversed = m_s.lag_weights.reverse();
+    m_g_reversed = m_setup.lag_weights.reverse();
     m_settled.assign(m_target_column.size(), -1);
 }
 
@@ -229,8 +123,8 @@ FastPixelSearch::~FastPixelSearch() = default;
 // most in most distances); targets are the channels with a varying neighbour (the others'
 // distances are all exactly 0). A constant channel adds exactly 0 to every distance.
 void FastPixelSearch::order_channels() {
-    const Eigen::MatrixXd& z = m_s.inputs->z;
-    const std::vector<NeighbourList>& nb = *m_s.neighbours;
+    const Eigen::MatrixXd& z = m_setup.inputs->z;
+    const std::vector<NeighbourList>& nb = *m_setup.neighbours;
     std::vector<double> total(static_cast<std::size_t>(m_columns), 0.0);
     for (int x = 0; x < m_columns; ++x)
         for (const auto& [y, w] : nb[x]) total[y] += w;
@@ -251,18 +145,18 @@ void FastPixelSearch::order_channels() {
 }
 
 void FastPixelSearch::precompute_window_squares() {
-    const Eigen::MatrixXd& z = m_s.inputs->z;
+    const Eigen::MatrixXd& z = m_setup.inputs->z;
     const int varying = static_cast<int>(m_varying.size());
     m_zf = z.cast<float>();
     Eigen::MatrixXd s = Eigen::MatrixXd::Zero(m_candidates, varying);
     for (int j = 0; j < varying; ++j)
-        for (const CandidateSegment& seg : m_s.candidates->segments)
+        for (const CandidateSegment& seg : m_setup.candidates->segments)
             for (int i = 1; i <= m_n; ++i)
                 s.col(j).segment(seg.first_candidate, seg.length) +=
-                    m_s.lag_weights[i - 1] *
+                    m_setup.lag_weights[i - 1] *
                     z.col(m_varying[j]).segment(seg.first_row - i, seg.length).array().square().matrix();
-    m_S = s.cast<float>();
-    m_S_max = varying > 0 ? Eigen::VectorXd(s.colwise().maxCoeff().transpose()) : Eigen::VectorXd();
+    m_window_squares = s.cast<float>();
+    m_window_squares_max = varying > 0 ? Eigen::VectorXd(s.colwise().maxCoeff().transpose()) : Eigen::VectorXd();
 }
 
 // W^T in cascade order for the matrix products (dense weights) or the neighbour lists
@@ -291,7 +185,8 @@ void FastPixelSearch::make_weights() {
     if (m_dense)
         for (double share : kStageShares) {
             const int end = static_cast<int>(std::lround(share * varying));
-            if (end > 0 && end < varying && (m_stage_end.empty() || end > m_stage_end.back())) m_stage_end.push_back(end);
+            if (end > 0 && end < varying && (m_stage_end.empty() || end > m_stage_end.back()))
+                m_stage_end.push_back(end);
         }
     m_stage_end.push_back(varying);
     // |L_fast - D| <= scale * sum_y w_xy (A_y + S_y(k)), u the float unit, to first order:
@@ -353,36 +248,30 @@ void FastPixelSearch::make_groups() {
 }
 
 // Threads: setup.threads (0: the hardware's), at most one per 128 candidates (fewer rows do
-// not pay for the hand-over); the blocks split evenly between them.
-void FastPixelSearch::make_parts() {
-    for (const CandidateSegment& seg : m_s.candidates->segments)
+// not pay for the hand-over); each takes blocks of a frame one at a time.
+void FastPixelSearch::make_scratch() {
+    for (const CandidateSegment& seg : m_setup.candidates->segments)
         for (int off = 0; off < seg.length; off += kBlockRows)
-            m_blocks.push_back({seg.first_candidate + off, seg.first_row + off, std::min(kBlockRows, seg.length - off)});
-    m_queue = std::make_unique<BlockQueue>(static_cast<int>(m_blocks.size()));
-    const int wanted = m_s.threads > 0 ? m_s.threads : static_cast<int>(std::thread::hardware_concurrency());
-    const int parts = std::clamp(std::min(wanted, m_candidates / 128), 1, 64);
+            m_blocks.push_back(
+                {seg.first_candidate + off, seg.first_row + off, std::min(kBlockRows, seg.length - off)});
+    const int wanted = m_setup.threads > 0 ? m_setup.threads : static_cast<int>(std::thread::hardware_concurrency());
+    m_pool = std::make_unique<ThreadPool>(std::clamp(std::min(wanted, m_candidates / 128), 1, 64));
     const int varying = static_cast<int>(m_varying.size()), targets = static_cast<int>(m_target_column.size());
-    for (int p = 0; p < parts; ++p) {
-        auto part = std::make_unique<Part>();
-        part->E.setZero(kBlockRows, varying);
-        part->L.setZero(kBlockRows, targets);
-        part->bound.resize(static_cast<std::size_t>(targets));
-        part->collect.resize(static_cast<std::size_t>(targets));
-        part->lowest.resize(static_cast<std::size_t>(targets));
-        part->lowest_candidate.assign(static_cast<std::size_t>(targets), -1);
-        part->near.resize(static_cast<std::size_t>(targets));
-        part->group_live.resize(m_groups.size());
-        part->group_count.assign(m_groups.size(), 0);
-        part->group_bound.assign(m_groups.size(), -kInfinity);
-        m_parts.push_back(std::move(part));
+    for (int worker = 0; worker < m_pool->size(); ++worker) {
+        auto scratch = std::make_unique<ThreadScratch>();
+        scratch->E.setZero(kBlockRows, varying);
+        scratch->L.setZero(kBlockRows, targets);
+        scratch->bound.resize(static_cast<std::size_t>(targets));
+        scratch->collect.resize(static_cast<std::size_t>(targets));
+        scratch->lowest.resize(static_cast<std::size_t>(targets));
+        scratch->lowest_candidate.assign(static_cast<std::size_t>(targets), -1);
+        scratch->near.resize(static_cast<std::size_t>(targets));
+        scratch->group_live.resize(m_groups.size());
+        scratch->group_count.assign(m_groups.size(), 0);
+        scratch->group_bound.assign(m_groups.size(), -kInfinity);
+        m_scratch.push_back(std::move(scratch));
     }
-    if (parts > 1) {
-        m_workers = std::make_unique<Workers>();
-        if (!m_workers->start(parts, [this](int p) { join_frame(*m_parts[static_cast<std::size_t>(p)]); })) {
-            m_workers.reset();
-            m_parts.resize(1);
-        }
-    }
+    m_block_task = [this](int block, int worker) { search_block(*m_scratch[static_cast<std::size_t>(worker)], block); };
 }
 
 void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::vector<std::pair<int, int>>& excluded,
@@ -404,14 +293,12 @@ void FastPixelSearch::find_picks(const Eigen::MatrixXd& zout, int t, const std::
     }
     prepare_frame();
     probe_upper_bounds(sources);
-    m_queue->open(++m_frame);
-    if (m_workers) m_workers->wake();
-    join_frame(*m_parts.front());
-    m_queue->wait_until_empty();
+    ++m_frame;
+    m_pool->run(static_cast<int>(m_blocks.size()), m_block_task);
     for (int x = 0; x < m_columns; ++x) merge(x, picks[x]);
     m_stats.rows_total += m_candidates;
-    for (const auto& part : m_parts)
-        if (part->frame == m_frame) m_stats.rows_kept += part->rows_kept;
+    for (const auto& scratch : m_scratch)
+        if (scratch->frame == m_frame) m_stats.rows_kept += scratch->rows_kept;
 }
 
 // A target whose neighbour windows are all verbatim copies of the window before its
@@ -429,7 +316,7 @@ bool FastPixelSearch::settle_verbatim_continuations(const std::vector<int>& sour
 }
 
 int FastPixelSearch::candidate_after(int row) const {
-    const std::vector<int>& of_row = m_s.candidates->of_row;
+    const std::vector<int>& of_row = m_setup.candidates->of_row;
     if (row < 0 || row + 1 >= static_cast<int>(of_row.size())) return -1;
     return of_row[static_cast<std::size_t>(row + 1)];
 }
@@ -450,108 +337,104 @@ int FastPixelSearch::verbatim_continuation(int x, int source) const {
 // margins.
 void FastPixelSearch::prepare_frame() {
     // Vector sums (A's order does not matter: it enters only the float sums and the margins,
-    // both bounded whatever the order); the frame's serial part is what two threads cannot split.
+    // both bounded whatever the order); the frame's serial share is what two threads cannot split.
     for (std::size_t j = 0; j < m_varying.size(); ++j) {
         const auto window = m_zout->col(m_varying[j]).segment(m_t - m_n, m_n).array();  // rows t-n .. t-1
         const auto j_index = static_cast<Eigen::Index>(j);
         m_coef_reversed.col(j_index) = (2.0 * m_g_reversed.array() * window).cast<float>();  // lag n first
-        m_coef.col(j_index) = m_coef_reversed.col(j_index).reverse();                         // lag 1 first
+        m_coef.col(j_index) = m_coef_reversed.col(j_index).reverse();                        // lag 1 first
         m_A(j_index) = (m_g_reversed.array() * window.square()).sum();
     }
-    if (!m_varying.empty()) m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_S_max));
+    if (!m_varying.empty()) m_margin.noalias() = m_error_scale * (m_w_varying * (m_A + m_window_squares_max));
 }
 
-// Takes blocks of the open frame until none is left; a part that takes none keeps its last
-// frame's number, and the merge passes it over.
-void FastPixelSearch::join_frame(Part& part) {
-    m_queue->enter();
-    const std::uint32_t frame = m_queue->frame();
-    for (int i = m_queue->take(frame); i >= 0; i = m_queue->take(frame)) {
-        if (part.frame != frame) {
-            start_part(part);
-            part.frame = frame;
-        }
-        const Block& b = m_blocks[static_cast<std::size_t>(i)];
-        if (!cascade_block(part, b)) continue;
-        part.rows_kept += b.length;
-        collect_block(part, b);
+// One block of this frame through the cascade. A thread's scratch that takes no block of a
+// frame keeps its last frame's number, and the merge passes it over.
+void FastPixelSearch::search_block(ThreadScratch& scratch, int index) {
+    if (scratch.frame != m_frame) {
+        start_frame(scratch);
+        scratch.frame = m_frame;
     }
-    m_queue->leave();
+    const Block& b = m_blocks[static_cast<std::size_t>(index)];
+    if (!cascade_block(scratch, b)) return;
+    scratch.rows_kept += b.length;
+    collect_block(scratch, b);
 }
 
 // Each target starts from the probes' upper bound of its best; a settled one keeps no row.
-void FastPixelSearch::start_part(Part& part) const {
-    part.rows_kept = 0;
-    part.searched.clear();
+void FastPixelSearch::start_frame(ThreadScratch& scratch) const {
+    scratch.rows_kept = 0;
+    scratch.searched.clear();
     for (std::size_t xi = 0; xi < m_target_column.size(); ++xi) {
-        if (m_settled[xi] < 0) part.searched.push_back(static_cast<int>(xi));
-        part.near[xi].clear();
-        part.lowest[xi] = kInfinity;
-        part.lowest_candidate[xi] = -1;
+        if (m_settled[xi] < 0) scratch.searched.push_back(static_cast<int>(xi));
+        scratch.near[xi].clear();
+        scratch.lowest[xi] = kInfinity;
+        scratch.lowest_candidate[xi] = -1;
         if (m_settled[xi] >= 0) {
-            part.bound[xi] = -kInfinity;
-            part.collect[xi] = -kInfinity;
+            scratch.bound[xi] = -kInfinity;
+            scratch.collect[xi] = -kInfinity;
         } else {
-            set_bounds(part, xi, m_upper[xi], kInfinity);
+            set_bounds(scratch, xi, m_upper[xi], kInfinity);
         }
     }
     for (std::size_t g = 0; g < m_groups.size(); ++g) {
-        part.group_count[g] = 0;
+        scratch.group_count[g] = 0;
         for (int xi : m_groups[g])
-            if (xi >= 0 && m_settled[static_cast<std::size_t>(xi)] < 0) part.group_live[g][part.group_count[g]++] = xi;
-        refresh_group_bound(part, static_cast<int>(g));
+            if (xi >= 0 && m_settled[static_cast<std::size_t>(xi)] < 0)
+                scratch.group_live[g][scratch.group_count[g]++] = xi;
+        refresh_group_bound(scratch, static_cast<int>(g));
     }
 }
 
-void FastPixelSearch::refresh_group_bound(Part& part, int g) const {
+void FastPixelSearch::refresh_group_bound(ThreadScratch& scratch, int g) const {
     const auto gi = static_cast<std::size_t>(g);
     float bound = -kInfinity;
-    for (int i = 0; i < part.group_count[gi]; ++i)
-        bound = std::max(bound, part.bound[static_cast<std::size_t>(part.group_live[gi][i])]);
-    part.group_bound[gi] = bound;
+    for (int i = 0; i < scratch.group_count[gi]; ++i)
+        bound = std::max(bound, scratch.bound[static_cast<std::size_t>(scratch.group_live[gi][i])]);
+    scratch.group_bound[gi] = bound;
 }
 
 // A row whose partial sum exceeds (1 + epsilon) times an upper bound of the best, margins
 // included, is no pick of that target: its exact distance is at least the partial sum minus
 // the margin. The merge lists the rows up to surely_out of the final lowest fast distance,
 // which is at most the lowest so far and at most the upper bound plus a margin.
-void FastPixelSearch::set_bounds(Part& part, std::size_t xi, double upper, float lowest) const {
+void FastPixelSearch::set_bounds(ThreadScratch& scratch, std::size_t xi, double upper, float lowest) const {
     const int x = m_target_column[xi];
     const double margin = margin_of(x);
-    part.bound[xi] = float_above(threshold_of(upper) + 2.0 * margin + 1e-12 * upper);
-    part.collect[xi] = float_above(surely_out(x, std::min(static_cast<double>(lowest), upper + margin)));
+    scratch.bound[xi] = float_above(threshold_of(upper) + 2.0 * margin + 1e-12 * upper);
+    scratch.collect[xi] = float_above(surely_out(x, std::min(static_cast<double>(lowest), upper + margin)));
 }
 
 // The stages on one block; false as soon as no target can pick any of its rows.
-bool FastPixelSearch::cascade_block(Part& part, const Block& b) const {
+bool FastPixelSearch::cascade_block(ThreadScratch& scratch, const Block& b) const {
     const int stages = static_cast<int>(m_stage_end.size());
-    if (m_groups.empty()) part.alive = part.searched;  // else the first stage by fours lists them
+    if (m_groups.empty()) scratch.alive = scratch.searched;  // else the first stage by fours lists them
     for (int s = 0; s < stages; ++s) {
         const int first = s == 0 ? 0 : m_stage_end[static_cast<std::size_t>(s - 1)];
         const int last = m_stage_end[static_cast<std::size_t>(s)];
-        block_distances(part, b, first, last);
+        block_distances(scratch, b, first, last);
         if (s == 0 && !m_groups.empty()) {  // never the last stage (make_groups)
-            if (!first_stage_by_groups(part, b)) return false;
+            if (!first_stage_by_groups(scratch, b)) return false;
             continue;
         }
-        block_accumulate(part, first, last, s == 0);
+        block_accumulate(scratch, first, last, s == 0);
         if (s == 0 && b.length < kBlockRows)  // lanes past the end stay above every bound
-            for (int xi : part.alive) part.L.col(xi).tail(kBlockRows - b.length).setConstant(kInfinity);
-        if (s + 1 < stages && !keep_alive_targets(part)) return false;
+            for (int xi : scratch.alive) scratch.L.col(xi).tail(kBlockRows - b.length).setConstant(kInfinity);
+        if (s + 1 < stages && !keep_alive_targets(scratch)) return false;
     }
     return true;
 }
 
 // Drops the targets that can pick no row of the block (every row's partial sum above the
 // target's bound): the later stages sum only for the others. False when none is left.
-bool FastPixelSearch::keep_alive_targets(Part& part) const {
+bool FastPixelSearch::keep_alive_targets(ThreadScratch& scratch) const {
     std::size_t kept = 0;
-    for (int xi : part.alive) {
+    for (int xi : scratch.alive) {
         // No branch on the outcome: which targets stay follows the data, not a pattern.
-        part.alive[kept] = xi;
-        kept += any_at_or_below(part.L.col(xi).data(), part.bound[static_cast<std::size_t>(xi)]) ? 1 : 0;
+        scratch.alive[kept] = xi;
+        kept += any_at_or_below(scratch.L.col(xi).data(), scratch.bound[static_cast<std::size_t>(xi)]) ? 1 : 0;
     }
-    part.alive.resize(kept);
+    scratch.alive.resize(kept);
     return kept > 0;
 }
 
@@ -560,9 +443,9 @@ bool FastPixelSearch::keep_alive_targets(Part& part) const {
 // weight, and an E below 0 (float rounding of a sum >= 0) is within the margin, so the four's
 // sum is at most each target's plus less than a margin, which the bound's second margin covers.
 // False when no target is kept.
-bool FastPixelSearch::first_stage_by_groups(Part& part, const Block& b) const {
+bool FastPixelSearch::first_stage_by_groups(ThreadScratch& scratch, const Block& b) const {
     const int last = m_stage_end.front(), groups = static_cast<int>(m_groups.size());
-    part.alive.clear();
+    scratch.alive.clear();
     for (int g0 = 0; g0 < groups; g0 += 4) {
         // Four fours' sums side by side: one alone is a chain of dependent multiply-adds.
         Lanes least0 = Lanes::Zero(), least1 = Lanes::Zero(), least2 = Lanes::Zero(), least3 = Lanes::Zero();
@@ -571,32 +454,32 @@ bool FastPixelSearch::first_stage_by_groups(Part& part, const Block& b) const {
         const float* w2 = m_group_wt.col(g0 + 2).data();
         const float* w3 = m_group_wt.col(g0 + 3).data();
         for (int j = 0; j < last; ++j) {
-            const Lanes e = part.E.col(j).array();
+            const Lanes e = scratch.E.col(j).array();
             least0 += e * w0[j];
             least1 += e * w1[j];
             least2 += e * w2[j];
             least3 += e * w3[j];
         }
         const Lanes* least[4] = {&least0, &least1, &least2, &least3};
-        for (int q = 0; q < 4; ++q) add_alive_of_group(part, b, g0 + q, least[q]->data());
+        for (int q = 0; q < 4; ++q) add_alive_of_group(scratch, b, g0 + q, least[q]->data());
     }
-    return !part.alive.empty();
+    return !scratch.alive.empty();
 }
 
 // One four of the first stage, given its least-weight sums (see first_stage_by_groups): its
 // targets not settled are summed and kept when some row is at or below their own bound.
-void FastPixelSearch::add_alive_of_group(Part& part, const Block& b, int g, const float* least) const {
+void FastPixelSearch::add_alive_of_group(ThreadScratch& scratch, const Block& b, int g, const float* least) const {
     const auto gi = static_cast<std::size_t>(g);
-    const int count = part.group_count[gi];
-    const int* live = part.group_live[gi].data();
+    const int count = scratch.group_count[gi];
+    const int* live = scratch.group_live[gi].data();
     if (count == 0) return;
     // Lanes past a short block's end are 0 here: only the block's rows count.
-    if ((rows_at_or_below(least, part.group_bound[gi]) & row_bits(0, b.length)) == 0) return;
-    accumulate_targets(part, live, count, 0, m_stage_end.front(), true);
+    if ((rows_at_or_below(least, scratch.group_bound[gi]) & row_bits(0, b.length)) == 0) return;
+    accumulate_targets(scratch, live, count, 0, m_stage_end.front(), true);
     for (int i = 0; i < count; ++i) {
-        float* l = part.L.col(live[i]).data();
+        float* l = scratch.L.col(live[i]).data();
         if (b.length < kBlockRows) std::fill(l + b.length, l + kBlockRows, kInfinity);
-        if (any_at_or_below(l, part.bound[static_cast<std::size_t>(live[i])])) part.alive.push_back(live[i]);
+        if (any_at_or_below(l, scratch.bound[static_cast<std::size_t>(live[i])])) scratch.alive.push_back(live[i]);
     }
 }
 
@@ -629,37 +512,38 @@ static void block_window_distance(const float* z, const float* s, float a, const
 }
 
 // E for channel slots [first, last) on one block.
-void FastPixelSearch::block_distances(Part& part, const Block& b, int first, int last) const {
+void FastPixelSearch::block_distances(ThreadScratch& scratch, const Block& b, int first, int last) const {
     for (int j = first; j < last; ++j) {
         const float* z = m_zf.col(m_varying[static_cast<std::size_t>(j)]).data() + b.first_row;
-        const float* s = m_S.col(j).data() + b.first_candidate;
-        block_window_distance(z, s, static_cast<float>(m_A(j)), m_coef.col(j).data(), m_n, part.E.col(j).data(),
+        const float* s = m_window_squares.col(j).data() + b.first_candidate;
+        block_window_distance(z, s, static_cast<float>(m_A(j)), m_coef.col(j).data(), m_n, scratch.E.col(j).data(),
                               b.length);
     }
 }
 
 // L += E(:, first..last) W^T(first..last, :) for the block's alive targets: four per pass, so
 // each column of E is loaded once for four multiply-adds; or the neighbour sums.
-void FastPixelSearch::block_accumulate(Part& part, int first, int last, bool first_stage) const {
-    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
-    const std::vector<int>& alive = part.alive;
+void FastPixelSearch::block_accumulate(ThreadScratch& scratch, int first, int last, bool first_stage) const {
+    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(scratch.L.col(xi).array()); };
+    const std::vector<int>& alive = scratch.alive;
     if (!m_dense) {
         for (int xi : alive) {
             Lanes l = start(xi);
             for (const auto& [j, w] : m_slot_weights[static_cast<std::size_t>(xi)])
-                if (j >= first && j < last) l += w * part.E.col(j).array();
-            part.L.col(xi) = l;
+                if (j >= first && j < last) l += w * scratch.E.col(j).array();
+            scratch.L.col(xi) = l;
         }
         return;
     }
     const int count = static_cast<int>(alive.size());
-    for (int a = 0; a < count; a += 4) accumulate_targets(part, alive.data() + a, std::min(4, count - a), first, last, first_stage);
+    for (int a = 0; a < count; a += 4)
+        accumulate_targets(scratch, alive.data() + a, std::min(4, count - a), first, last, first_stage);
 }
 
 // L += E(:, first..last) W^T(first..last, :) for `count` <= 4 targets (dense weights).
-void FastPixelSearch::accumulate_targets(Part& part, const int* targets, int count, int first, int last,
+void FastPixelSearch::accumulate_targets(ThreadScratch& scratch, const int* targets, int count, int first, int last,
                                          bool first_stage) const {
-    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(part.L.col(xi).array()); };
+    const auto start = [&](int xi) { return first_stage ? Lanes(Lanes::Zero()) : Lanes(scratch.L.col(xi).array()); };
     if (count == 4) {
         const int x0 = targets[0], x1 = targets[1], x2 = targets[2], x3 = targets[3];
         Lanes l0 = start(x0), l1 = start(x1), l2 = start(x2), l3 = start(x3);
@@ -668,55 +552,55 @@ void FastPixelSearch::accumulate_targets(Part& part, const int* targets, int cou
         const float* w2 = m_wt.col(x2).data();
         const float* w3 = m_wt.col(x3).data();
         for (int j = first; j < last; ++j) {
-            const Lanes e = part.E.col(j).array();
+            const Lanes e = scratch.E.col(j).array();
             l0 += e * w0[j];
             l1 += e * w1[j];
             l2 += e * w2[j];
             l3 += e * w3[j];
         }
-        part.L.col(x0) = l0;
-        part.L.col(x1) = l1;
-        part.L.col(x2) = l2;
-        part.L.col(x3) = l3;
+        scratch.L.col(x0) = l0;
+        scratch.L.col(x1) = l1;
+        scratch.L.col(x2) = l2;
+        scratch.L.col(x3) = l3;
         return;
     }
     for (int a = 0; a < count; ++a) {
         const int xi = targets[a];
         Lanes l = start(xi);
         const float* w = m_wt.col(xi).data();
-        for (int j = first; j < last; ++j) l += part.E.col(j).array() * w[j];
-        part.L.col(xi) = l;
+        for (int j = first; j < last; ++j) l += scratch.E.col(j).array() * w[j];
+        scratch.L.col(xi) = l;
     }
 }
 
 // Per target alive to the end (the others can pick no row of the block): the block's allowed
 // rows into the lowest so far and the near list; a new lowest tightens the target's bounds
 // for the blocks after.
-void FastPixelSearch::collect_block(Part& part, const Block& b) const {
-    for (const int target : part.alive) {
+void FastPixelSearch::collect_block(ThreadScratch& scratch, const Block& b) const {
+    for (const int target : scratch.alive) {
         const auto xi = static_cast<std::size_t>(target);
         const auto [ex_begin, ex_end] = (*m_excluded)[static_cast<std::size_t>(m_target_column[xi])];
-        const float* d = part.L.col(static_cast<Eigen::Index>(xi)).data();
+        const float* d = scratch.L.col(static_cast<Eigen::Index>(xi)).data();
         const std::uint32_t allowed =
             row_bits(0, b.length) & ~row_bits(ex_begin - b.first_candidate, ex_end - b.first_candidate);
         // A row above `collect` is no pick, and not the lowest in the end (which is below it).
-        std::uint32_t near = rows_at_or_below(d, part.collect[xi]) & allowed;
+        std::uint32_t near = rows_at_or_below(d, scratch.collect[xi]) & allowed;
         if (near == 0) continue;  // the common case
-        const float before = part.lowest[xi];
+        const float before = scratch.lowest[xi];
         for (; near != 0; near &= near - 1) {
             const int i = std::countr_zero(near);
             const int k = b.first_candidate + i;
-            if (d[i] < part.lowest[xi]) {
-                part.lowest[xi] = d[i];
-                part.lowest_candidate[xi] = k;
+            if (d[i] < scratch.lowest[xi]) {
+                scratch.lowest[xi] = d[i];
+                scratch.lowest_candidate[xi] = k;
             }
-            part.near[xi].emplace_back(k, d[i]);
+            scratch.near[xi].emplace_back(k, d[i]);
         }
-        if (part.lowest[xi] < before) {
-            const float lowest = part.lowest[xi];
+        if (scratch.lowest[xi] < before) {
+            const float lowest = scratch.lowest[xi];
             const double upper = std::min(m_upper[xi], static_cast<double>(lowest) + margin_of(m_target_column[xi]));
-            set_bounds(part, xi, upper, lowest);
-            if (!m_groups.empty()) refresh_group_bound(part, m_group_of[xi]);
+            set_bounds(scratch, xi, upper, lowest);
+            if (!m_groups.empty()) refresh_group_bound(scratch, m_group_of[xi]);
         }
     }
 }
@@ -734,11 +618,11 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
             m_probe.push_back(next);
     };
     for (int x : m_target_column) add_after_row(sources[static_cast<std::size_t>(x)]);
-    // Each part's best rows of the last frame, advanced: a good row in every part, also when
+    // Each scratch's best rows of the last frame, advanced: a good row in every scratch, also when
     // the channels' own continuations ran off the end of a clip.
-    for (const auto& part : m_parts)
-        for (int k : part->lowest_candidate)
-            if (k >= 0) add_after_row(m_s.candidates->row[static_cast<std::size_t>(k)]);
+    for (const auto& scratch : m_scratch)
+        for (int k : scratch->lowest_candidate)
+            if (k >= 0) add_after_row(m_setup.candidates->row[static_cast<std::size_t>(k)]);
     const int targets = static_cast<int>(m_target_column.size()), probes = static_cast<int>(m_probe.size());
     m_upper.assign(static_cast<std::size_t>(targets), std::numeric_limits<double>::infinity());
     if (probes == 0) return;
@@ -749,8 +633,8 @@ void FastPixelSearch::probe_upper_bounds(const std::vector<int>& sources) {
         const auto coef = m_coef_reversed.col(j);
         for (int p = 0; p < probes; ++p) {
             const int k = m_probe[static_cast<std::size_t>(p)];
-            const int row = m_s.candidates->row[static_cast<std::size_t>(k)];
-            m_probe_E(p, j) = m_S(k, j) + static_cast<float>(m_A(j)) -
+            const int row = m_setup.candidates->row[static_cast<std::size_t>(k)];
+            m_probe_E(p, j) = m_window_squares(k, j) + static_cast<float>(m_A(j)) -
                               Eigen::Map<const Eigen::VectorXf>(z + row - m_n, m_n).dot(coef);
         }
     }
@@ -784,18 +668,18 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
         return;
     }
     float lowest_f = kInfinity;
-    for (const auto& part : m_parts)
-        if (part->frame == m_frame) lowest_f = std::min(lowest_f, part->lowest[xi]);
+    for (const auto& scratch : m_scratch)
+        if (scratch->frame == m_frame) lowest_f = std::min(lowest_f, scratch->lowest[xi]);
     const double lowest = lowest_f, margin = margin_of(x);
     const double slack = margin + 1e-12 * std::abs(lowest);
     const double surely_in = threshold_of(lowest - slack) - slack, out = surely_out(x, lowest);
     m_near.clear();
-    for (const auto& part : m_parts)
-        if (part->frame == m_frame)
-            for (const auto& kd : part->near[xi])
+    for (const auto& scratch : m_scratch)
+        if (scratch->frame == m_frame)
+            for (const auto& kd : scratch->near[xi])
                 if (kd.second <= out) m_near.push_back(kd);
     // The threads took blocks in no fixed order; the picks go out increasing.
-    if (m_parts.size() > 1) std::sort(m_near.begin(), m_near.end());
+    if (m_scratch.size() > 1) std::sort(m_near.begin(), m_near.end());
     // The exact best is always a pick, and it is in m_near (its fast distance is within a
     // margin of it, the lowest's within a margin of the lowest's exact one): alone, it is all.
     if (m_near.size() == 1 ||
@@ -828,7 +712,7 @@ void FastPixelSearch::merge(int x, std::vector<int>& picks) {
 // k (every difference is 0). The other channel distances are cached per frame; the missing
 // ones are computed four at a time.
 double FastPixelSearch::exact_distance(int x, int k) {
-    const int row = m_s.candidates->row[static_cast<std::size_t>(k)];
+    const int row = m_setup.candidates->row[static_cast<std::size_t>(k)];
     if (m_shared_copy_end >= 0 && m_shared_copy_end == row - 1) return 0.0;  // every varying window copied
     m_missing.clear();
     for (const auto& [y, w] : m_of_varying[x])
@@ -836,20 +720,22 @@ double FastPixelSearch::exact_distance(int x, int k) {
     fill_cache(k, row);
     double sum = 0.0;
     for (const auto& [y, w] : m_of_varying[x])
-        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1) sum = std::fma(w, m_cache(y, k), sum);  // as the reference sums
+        if (m_copy_end[static_cast<std::size_t>(y)] != row - 1)
+            sum = std::fma(w, m_cache(y, k), sum);  // as the reference sums
     return sum;
 }
 
 void FastPixelSearch::fill_cache(int k, int row) {
-    const Eigen::MatrixXd& z = m_s.inputs->z;
+    const Eigen::MatrixXd& z = m_setup.inputs->z;
     const std::size_t count = m_missing.size();
     double d[4];
     std::size_t i = 0;
     for (; i + 4 <= count; i += 4) {
-        channel_window_distances<4>(*m_zout, m_t, z, row, m_missing.data() + i, m_s.lag_weights, d);
+        channel_window_distances<4>(*m_zout, m_t, z, row, m_missing.data() + i, m_setup.lag_weights, d);
         for (int c = 0; c < 4; ++c) m_cache(m_missing[i + c], k) = d[c];
     }
-    for (; i < count; ++i) m_cache(m_missing[i], k) = channel_window_distance(*m_zout, m_t, z, row, m_missing[i], m_s.lag_weights);
+    for (; i < count; ++i)
+        m_cache(m_missing[i], k) = channel_window_distance(*m_zout, m_t, z, row, m_missing[i], m_setup.lag_weights);
     for (int y : m_missing) m_stamp(y, k) = m_t;
 }
 

@@ -2,31 +2,26 @@
 // The pixel method's fast search (core/synth/pixel.h): for every channel x of one output
 // frame, the candidates whose exact distance D_x is within (1 + epsilon) of the best, the
 // same set the brute-force scan of the definition finds, without computing most distances.
-//
-// Per frame, in float, channels summed in order of their total weight (the cascade):
-//   E(k, y) = S(k, y) + A(y) - 2 C(k, y)      the window distance of channel y to candidate k
-//   L_x(k)  = sum over the channels summed so far of w_xy E(k, y)
-// with S the inputs' Gaussian-weighted window sums of squares (precomputed), A the output
-// window's and C the cross term (n shifted column sums). Candidates go in blocks of 16 rows
-// (one register per channel or target) through the stages one block at a time. Every term is
-// >= 0, so L_x(k) only grows towards D_x(k): an upper bound of each channel's best (the fast
-// distance at the candidates that continue what the channels copied, then the lowest full
-// sums so far) rules out, after each stage, a block no channel can still pick from; on a CMU
-// walk a tenth of the rows reach the last stage. The first stage, where every target is still
-// in, first sums fours of targets with their least weights and skips a four that sum rules
-// out. Float error is bounded (|fast - exact| <= margin per channel); the candidates the bound
+// It sums the channels' window distances in float, in stages of decreasing weight over blocks
+// of 16 candidate rows, and drops a block (or a channel) as soon as its partial sum exceeds a
+// bound of the best; the float error is bounded per channel and the candidates the bound
 // cannot place are rescored with the definition's double sums, so the picks are exact. The
-// blocks go to the threads one at a time.
+// blocks of a frame may go to several threads (core/thread_pool.h); the output is the same
+// for any count.
+#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "core/synth/candidates.h"
+
+namespace motex {
+class ThreadPool;
+}  // namespace motex
 
 namespace motex::pixel_detail {
 
@@ -92,7 +87,7 @@ public:
     // ties_everywhere(). When x's continuation (the candidate after sources[x]) is allowed and
     // at distance exactly 0 (every neighbour window a verbatim copy of the window before it),
     // picks[x] is that one candidate: it is a pick and the choice takes a pick that continues
-    // (core/synth/pixel.cpp, choose), so the others are not listed.
+    // (core/synth/sample_search.h), so the others are not listed.
     void find_picks(const Eigen::MatrixXd& zout, int t, const std::vector<std::pair<int, int>>& excluded,
                     const std::vector<int>& sources, const std::vector<int>& runs,
                     std::vector<std::vector<int>>& picks);
@@ -105,37 +100,36 @@ public:
 
 private:
     struct Block;
-    struct Part;
-    class BlockQueue;
-    class Workers;
+    struct ThreadScratch;
 
     void order_channels();
     void precompute_window_squares();
     void make_weights();
     void make_groups();
-    void make_parts();
+    void make_scratch();
     bool settle_verbatim_continuations(const std::vector<int>& sources);
     // The candidate at stacked row `row` + 1 (-1: none, or no row given): what continues a copy.
     int candidate_after(int row) const;
     int verbatim_continuation(int x, int source) const;
     void prepare_frame();
-    void join_frame(Part& part);
-    void start_part(Part& part) const;
-    void set_bounds(Part& part, std::size_t xi, double upper, float lowest) const;
-    bool cascade_block(Part& part, const Block& b) const;
-    bool first_stage_by_groups(Part& part, const Block& b) const;
-    void add_alive_of_group(Part& part, const Block& b, int g, const float* least) const;
-    void refresh_group_bound(Part& part, int g) const;
-    void accumulate_targets(Part& part, const int* targets, int count, int first, int last, bool first_stage) const;
-    void block_distances(Part& part, const Block& b, int first, int last) const;
-    void block_accumulate(Part& part, int first, int last, bool first_stage) const;
-    bool keep_alive_targets(Part& part) const;
-    void collect_block(Part& part, const Block& b) const;
+    void search_block(ThreadScratch& scratch, int index);
+    void start_frame(ThreadScratch& scratch) const;
+    void set_bounds(ThreadScratch& scratch, std::size_t xi, double upper, float lowest) const;
+    bool cascade_block(ThreadScratch& scratch, const Block& b) const;
+    bool first_stage_by_groups(ThreadScratch& scratch, const Block& b) const;
+    void add_alive_of_group(ThreadScratch& scratch, const Block& b, int g, const float* least) const;
+    void refresh_group_bound(ThreadScratch& scratch, int g) const;
+    void accumulate_targets(ThreadScratch& scratch, const int* targets, int count, int first, int last,
+                            bool first_stage) const;
+    void block_distances(ThreadScratch& scratch, const Block& b, int first, int last) const;
+    void block_accumulate(ThreadScratch& scratch, int first, int last, bool first_stage) const;
+    bool keep_alive_targets(ThreadScratch& scratch) const;
+    void collect_block(ThreadScratch& scratch, const Block& b) const;
     void probe_upper_bounds(const std::vector<int>& sources);
     void merge(int x, std::vector<int>& picks);
     double exact_distance(int x, int k);
     void fill_cache(int k, int row);
-    double threshold_of(double best) const { return (1.0 + m_s.epsilon) * best; }
+    double threshold_of(double best) const { return (1.0 + m_setup.epsilon) * best; }
     // A fast distance above this is surely no pick of x when `lowest` is the lowest one.
     double surely_out(int x, double lowest) const {
         const double slack = margin_of(x) + 1e-12 * std::abs(lowest);
@@ -144,15 +138,15 @@ private:
     // |fast - exact| <= this for channel x this frame (make_weights derives the bound).
     double margin_of(int x) const { return m_margin(x) + 1e-300; }
 
-    SearchSetup m_s;
+    SearchSetup m_setup;
     int m_n = 0, m_columns = 0, m_candidates = 0;
-    std::vector<int> m_varying;                // channels that vary over the inputs, cascade order
-    std::vector<int> m_slot;                   // column -> index in m_varying, or -1
-    std::vector<int> m_target;                 // column -> target index (column of L), or -1
-    std::vector<int> m_target_column;          // target index -> column
-    std::vector<NeighbourList> m_of_varying;   // neighbours without the constant channels
+    std::vector<int> m_varying;               // channels that vary over the inputs, cascade order
+    std::vector<int> m_slot;                  // column -> index in m_varying, or -1
+    std::vector<int> m_target;                // column -> target index (column of L), or -1
+    std::vector<int> m_target_column;         // target index -> column
+    std::vector<NeighbourList> m_of_varying;  // neighbours without the constant channels
     std::vector<std::vector<std::pair<int, float>>> m_slot_weights;  // per target: (slot, w) of its neighbours
-    std::vector<int> m_stage_end;              // cascade: the channel slots summed by each stage end here
+    std::vector<int> m_stage_end;  // cascade: the channel slots summed by each stage end here
     bool m_dense = true;
     // Dense weights: the targets in fours of similar weights, and per four the least weight of
     // its targets on each first-stage channel. A four's sum with those is at most each of its
@@ -160,23 +154,24 @@ private:
     std::vector<std::array<int, 4>> m_groups;  // target indices, -1 past the last
     Eigen::MatrixXf m_group_wt;                // first-stage channel slots x groups
     std::vector<int> m_group_of;               // target index -> its four
-    Eigen::MatrixXf m_zf, m_S, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
-    std::vector<int> m_probe;                  // this frame's probed candidates
-    std::vector<double> m_upper;               // per target: an upper bound of the exact best
-    std::vector<int> m_settled;                // per target: its verbatim continuation this frame, or -1
-    std::vector<int> m_copy_end;               // per column: r when its window is rows r-n+1..r verbatim, else -1
-    int m_shared_copy_end = -1;                // r when every varying channel's is r, else -1
+    // m_window_squares: the inputs' Gaussian-weighted window sums of squares S(k, y), candidates x slots.
+    Eigen::MatrixXf m_zf, m_window_squares, m_wt, m_coef, m_coef_reversed, m_probe_E, m_probe_L;
+    std::vector<int> m_probe;     // this frame's probed candidates
+    std::vector<double> m_upper;  // per target: an upper bound of the exact best
+    std::vector<int> m_settled;   // per target: its verbatim continuation this frame, or -1
+    std::vector<int> m_copy_end;  // per column: r when its window is rows r-n+1..r verbatim, else -1
+    int m_shared_copy_end = -1;   // r when every varying channel's is r, else -1
     Eigen::MatrixXd m_w_varying;
     Eigen::MatrixXd m_cache;  // columns x candidates: this frame's exact channel distances
     Eigen::MatrixXi m_stamp;  // columns x candidates: the frame each was computed for
-    Eigen::VectorXd m_S_max, m_A, m_margin;
+    Eigen::VectorXd m_window_squares_max, m_A, m_margin;
     Eigen::VectorXd m_g_reversed;  // g_n .. g_1, in the order of the output rows t-n .. t-1
     double m_error_scale = 0.0;
-    std::vector<Block> m_blocks;  // the candidates in blocks of up to 16 rows, increasing
-    std::uint32_t m_frame = 0;    // frames searched so far
-    std::vector<std::unique_ptr<Part>> m_parts;  // part 0 is the caller's
-    std::unique_ptr<BlockQueue> m_queue;
-    std::unique_ptr<Workers> m_workers;  // after the parts and the queue: its threads stop first
+    std::vector<Block> m_blocks;                            // the candidates in blocks of up to 16 rows, increasing
+    std::uint32_t m_frame = 0;                              // frames searched so far
+    std::vector<std::unique_ptr<ThreadScratch>> m_scratch;  // per worker of m_pool; 0 is the caller's
+    std::function<void(int, int)> m_block_task;             // search_block on (block, worker)
+    std::unique_ptr<ThreadPool> m_pool;                     // after the scratch it writes: its threads stop first
 
     // this frame
     const Eigen::MatrixXd* m_zout = nullptr;

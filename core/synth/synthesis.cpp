@@ -45,6 +45,32 @@ std::string check_clips(const std::vector<Motion>& clips) {
     return check_same_skeleton(pointers);
 }
 
+// The settings of each per-sample method (max_run and pixel's threads left at their defaults).
+PixelParams pixel_params(const SynthesisSettings& s) {
+    PixelParams p;
+    p.frames = s.frames;
+    p.neighborhood = s.neighborhood;
+    p.weighting = s.weighting;
+    p.top_k = s.top_k;
+    p.physical_radius = s.physical_radius;
+    p.epsilon = s.epsilon;
+    p.brute_force = s.brute_force;
+    p.seed = s.seed;
+    return p;
+}
+
+JointParams joint_params(const SynthesisSettings& s) {
+    JointParams p;
+    p.frames = s.frames;
+    p.neighborhood = s.neighborhood;
+    p.weighting = s.weighting;
+    p.top_k = s.top_k;
+    p.physical_radius = s.physical_radius;
+    p.epsilon = s.epsilon;
+    p.seed = s.seed;
+    return p;
+}
+
 // Strides only for the methods built on them.
 Result<std::vector<std::vector<Stride>>> strides_for(const std::vector<Motion>& clips,
                                                      const SynthesisSettings& settings) {
@@ -56,11 +82,17 @@ Result<MethodOutput> run_method(const std::vector<Motion>& clips, const std::vec
                                 const std::vector<std::vector<Stride>>& strides, const SynthesisSettings& settings) {
     const Skeleton& skeleton = clips.front().skeleton;
     switch (settings.method) {
-        case Method::Pixel: return synthesize_pixel(textures, pixel_params(settings));
+        case Method::Pixel: {
+            RunControl control;  // never cancelled: synthesize() checks its flag between stages
+            return synthesize_pixel({skeleton, textures, strides}, pixel_params(settings), control);
+        }
         case Method::Patch: return synthesize_patch(skeleton, textures, settings);
         case Method::Tile: return synthesize_tile(skeleton, textures, strides, settings);
         case Method::Pca: return synthesize_pca(skeleton, textures, strides, settings);
-        case Method::Joint: return synthesize_joint(textures, skeleton, joint_params(settings));
+        case Method::Joint: {
+            RunControl control;  // never cancelled: synthesize() checks its flag between stages
+            return synthesize_joint({skeleton, textures, strides}, joint_params(settings), control);
+        }
     }
     return synthesis_error("expected a method");
 }

@@ -6,9 +6,9 @@
 // the reference's scan; --no-full-reference skips it).
 //   bench_synth [repetitions] [--no-full-reference]
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +23,18 @@ using namespace motex;
 namespace {
 
 int g_repetitions = 3;
+const Skeleton* g_skeleton = nullptr;  // 07_05's, set by main
+const std::vector<std::vector<Stride>> g_no_strides;
+
+Result<MethodOutput> run_pixel(const std::vector<Texture>& in, const PixelParams& p) {
+    RunControl control;
+    return synthesize_pixel(MethodInput{*g_skeleton, in, g_no_strides}, p, control);
+}
+
+Result<MethodOutput> run_joint(const std::vector<Texture>& in, const JointParams& p) {
+    RunControl control;
+    return synthesize_joint(MethodInput{*g_skeleton, in, g_no_strides}, p, control);
+}
 
 double clock_ms(clockid_t clock) {
     timespec ts{};
@@ -54,7 +66,7 @@ double best_ms(const std::function<void()>& run, int repetitions = g_repetitions
 }
 
 MethodOutput pixel(const std::vector<Texture>& in, const PixelParams& p) {
-    Result<MethodOutput> out = synthesize_pixel(in, p);
+    Result<MethodOutput> out = run_pixel(in, p);
     if (!out.ok()) {
         std::fprintf(stderr, "pixel failed: %s\n", out.error().to_string().c_str());
         std::exit(1);
@@ -62,13 +74,13 @@ MethodOutput pixel(const std::vector<Texture>& in, const PixelParams& p) {
     return std::move(*out);
 }
 
-PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool reference = false, int threads = 1) {
+PixelParams pixel_params_for(Weighting weighting, int top_k, int frames, bool brute_force = false, int threads = 1) {
     PixelParams p;
     p.threads = threads;
     p.weighting = weighting;
     p.top_k = top_k;
     p.frames = frames;
-    p.reference = reference;
+    p.brute_force = brute_force;
     p.seed = 1;
     return p;
 }
@@ -110,10 +122,11 @@ int main(int argc, char** argv) {
     }
     Motion walk = *loaded;
     walk.frames = FrameImage(walk.frames.bottomRows(walk.frame_count() - 1));  // drop the T-pose
+    g_skeleton = &walk.skeleton;
     const Texture texture = make_texture(walk);
     const std::vector<Texture> one{texture};
-    std::printf("input: CMU 07_05, %d frames x %d texture columns, %.0f fps; best of %d, CPU ms\n\n", texture.frame_count(),
-                texture.column_count(), texture.fps, g_repetitions);
+    std::printf("input: CMU 07_05, %d frames x %d texture columns, %.0f fps; best of %d, CPU ms\n\n",
+                texture.frame_count(), texture.column_count(), texture.fps, g_repetitions);
 
     {
         // The headline, on one thread (the default) and on two.
@@ -180,8 +193,9 @@ int main(int argc, char** argv) {
         JointParams p;
         p.weighting = w;
         p.frames = 1200;
-        const double ms = best_ms([&] { (void)synthesize_joint(one, walk.skeleton, p); });
-        std::printf("%-44s %10.1f\n", w == Weighting::Correlation ? "RV-coefficient weights" : "physical (tree steps)", ms);
+        const double ms = best_ms([&] { (void)run_joint(one, p); });
+        std::printf("%-44s %10.1f\n", w == Weighting::Correlation ? "RV-coefficient weights" : "physical (tree steps)",
+                    ms);
     }
     return 0;
 }

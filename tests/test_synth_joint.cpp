@@ -57,6 +57,17 @@ double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
     return (column.tail(column.size() - 1) - column.head(column.size() - 1)).cwiseAbs().maxCoeff();
 }
 
+// How often a column's source does not continue, per 100 output frames after the seed block,
+// averaged over the columns.
+double column_jumps_per_100_frames(const MethodOutput& o, int seed_frames) {
+    long long jumps = 0;
+    const Provenance& p = o.provenance;
+    for (Eigen::Index c = 0; c < p.frame.cols(); ++c)
+        for (Eigen::Index t = seed_frames; t < p.frame.rows(); ++t)
+            jumps += p.clip(t, c) != p.clip(t - 1, c) || p.frame(t, c) != p.frame(t - 1, c) + 1 ? 1 : 0;
+    return 100.0 * static_cast<double>(jumps) / static_cast<double>(p.frame.cols() * (p.frame.rows() - seed_frames));
+}
+
 }  // namespace
 
 TEST_CASE("joint rejects bad input", "[synth][joint]") {
@@ -132,6 +143,19 @@ TEST_CASE("joint grows a CMU walk that keeps walking", "[synth][joint]") {
         INFO("longest replay run " << replay << " frames");
         CHECK(replay < static_cast<int>(1.1 * in.fps));
         CHECK(o.seams.size() > 10);
+        // Seams from above, as for pixel (test_synth_pixel.cpp): a unit keeps its continuation
+        // when it is a pick, so it jumps where its window no longer matches or after the replay
+        // guard's half second (at least 1.6 jumps per 100 frames). Measured on 07_05, seeds
+        // 1, 5, 7: correlation 4.7-5.2 jumps per column per 100 frames and a seam in 50-55 of
+        // 100 frames; physical 10.1-12.9 and 90-94 of 100. Without coherence (a draw among the
+        // picks every frame) it was 33-49 per column and a seam in every frame.
+        const bool physical = weighting == Weighting::Physical;
+        const double jumps = column_jumps_per_100_frames(o, 20);
+        const double seams = 100.0 * static_cast<double>(o.seams.size()) / (o.values.rows() - 20);
+        INFO("jumps per column per 100 frames " << jumps << ", seams per 100 frames " << seams);
+        CHECK(jumps > 1.5);
+        CHECK(jumps < (physical ? 20.0 : 8.0));
+        CHECK(seams < (physical ? 98.0 : 70.0));
 
         // A whole joint jumps to a close match (after a run it must jump at least n frames
         // away, ReplayGuard), and the Euler angles come back from its quaternion

@@ -58,6 +58,17 @@ PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
     return p;
 }
 
+// How often a column's source does not continue, per 100 output frames after the seed block,
+// averaged over the columns.
+double column_jumps_per_100_frames(const MethodOutput& o, int seed_frames) {
+    long long jumps = 0;
+    const Provenance& p = o.provenance;
+    for (Eigen::Index c = 0; c < p.frame.cols(); ++c)
+        for (Eigen::Index t = seed_frames; t < p.frame.rows(); ++t)
+            jumps += p.clip(t, c) != p.clip(t - 1, c) || p.frame(t, c) != p.frame(t - 1, c) + 1 ? 1 : 0;
+    return 100.0 * static_cast<double>(jumps) / static_cast<double>(p.frame.cols() * (p.frame.rows() - seed_frames));
+}
+
 }  // namespace
 
 TEST_CASE("pixel rejects bad input", "[synth][pixel]") {
@@ -133,6 +144,20 @@ TEST_CASE("pixel grows a CMU walk that keeps walking", "[synth][pixel]") {
         INFO("longest replay run " << replay << " frames");
         CHECK(replay < static_cast<int>(1.1 * in.fps));
         CHECK(o.seams.size() > 10);
+        // Seams from above: a channel that keeps its continuation when it is a pick jumps only
+        // where its window no longer matches or the replay guard makes it (after half a second,
+        // 60 frames, so at least 1.6 jumps per 100 frames). Measured on 07_05, seeds 1, 5, 7:
+        // correlation 3.6-3.9 jumps per channel per 100 frames and a seam (some channel jumps)
+        // in 55-58 of 100 frames; physical 13.7-14.7 and 97 of 100 (each channel weighs only
+        // its 5 neighbours, so some channel jumps almost every frame). Jumping at every pick
+        // (no coherence) was 35-49 per channel per 100 frames for joint.
+        const bool physical = weighting == Weighting::Physical;
+        const double jumps = column_jumps_per_100_frames(o, 20);
+        const double seams = 100.0 * static_cast<double>(o.seams.size()) / (o.values.rows() - 20);
+        INFO("jumps per channel per 100 frames " << jumps << ", seams per 100 frames " << seams);
+        CHECK(jumps > 1.5);
+        CHECK(jumps < (physical ? 20.0 : 6.0));
+        CHECK(seams < (physical ? 99.0 : 70.0));
 
         // No frozen pose: at the clip's last frame the best match of the window is that frame
         // again, and copying it over and over froze every channel for the rest of the output

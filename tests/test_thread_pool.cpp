@@ -1,8 +1,8 @@
 // core/thread_pool.h: many short rounds of tasks on threads kept alive.
 #include <atomic>
 #include <catch2/catch.hpp>
-#include <cmath>
-#include <memory>
+#include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "core/thread_pool.h"
@@ -12,12 +12,14 @@ using namespace motex;
 namespace {
 
 // Per task a value that depends on the round and the index only (not on the worker).
-double task_value(int round, int index) { return std::sin(0.37 * index + 1.3 * round) * (index + 1); }
+std::uint64_t task_value(int round, int index) {
+    return (static_cast<std::uint64_t>(index) + 1) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(round);
+}
 
 // The per-round results of `rounds` rounds of `count` tasks on a pool of `threads`.
-std::vector<double> run_rounds(int threads, int rounds, int count) {
+std::vector<std::uint64_t> run_rounds(int threads, int rounds, int count) {
     ThreadPool pool(threads);
-    std::vector<double> results(static_cast<std::size_t>(rounds * count), 0.0);
+    std::vector<std::uint64_t> results(static_cast<std::size_t>(rounds * count), 0);
     for (int round = 0; round < rounds; ++round)
         pool.run(count, [&](int task, int) {
             results[static_cast<std::size_t>(round * count + task)] = task_value(round, task);
@@ -63,7 +65,7 @@ TEST_CASE("thread pool runs every task exactly once", "[thread_pool]") {
 }
 
 TEST_CASE("thread pool results do not depend on the thread count", "[thread_pool]") {
-    const std::vector<double> one = run_rounds(1, 50, 33);
+    const std::vector<std::uint64_t> one = run_rounds(1, 50, 33);
     CHECK(run_rounds(2, 50, 33) == one);
     CHECK(run_rounds(3, 50, 33) == one);
     CHECK(one[33 + 5] == task_value(1, 5));

@@ -112,7 +112,7 @@ public:
         make_rotations();
         make_weights(inputs);
         m_weights_transposed = m_weights.transpose();
-        m_out_source.setConstant(params.frames, m_unit_count, -1);
+        m_out_source.resize(params.frames, m_unit_count);  // each row is written before it is read
         m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(m_in.row_count(), m_unit_count));
         m_unit_windows.resize(m_candidates.count(), m_unit_count);
         m_distances.resize(m_candidates.count(), m_unit_count);

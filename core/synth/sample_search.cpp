@@ -48,7 +48,11 @@ Result<MethodOutput> SampleSearch::run(SampleDistance& distance, RunControl& con
     const auto units = static_cast<std::size_t>(m_units);
     const int columns = static_cast<int>(m_in.raw.cols());
     m_out.values.resize(m_params.frames, columns);
-    m_out.provenance.resize(m_params.frames, columns);
+    // Every sample's provenance is written before the run ends, so none is set up front: a run
+    // of the longest output cancelled early then frees pages it never touched (filling them
+    // with -1 first made a cancel at the start take 60 ms to return).
+    m_out.provenance.clip.resize(m_params.frames, columns);
+    m_out.provenance.frame.resize(m_params.frames, columns);
     m_source.assign(units, -1);
     m_run.assign(units, 0);
     m_chosen.assign(units, -1);

@@ -52,10 +52,6 @@ if(MOTEX_WERROR)
                            -Wno-error=stringop-overflow -Wno-error=stringop-overread)
   endif()
 endif()
-if(MOTEX_NATIVE_ID)
-  # GCC 12 reports uninitialized reads inside Eigen's AVX-512 packet code that are not there.
-  target_compile_options(motex_warnings INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
-endif()
 if(MOTEX_SANITIZE)
   # GCC's flow analysis reports false maybe-uninitialized warnings in instrumented code
   # (std::regex inside catch.hpp), so that one warning is off in the sanitizer build.
@@ -84,6 +80,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(core)
+add_subdirectory(app/model)
 add_subdirectory(app/cli)
 if(MOTEX_BUILD_APP)
   add_subdirectory(render)

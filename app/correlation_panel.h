@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "app/document.h"
 #include "app/image_plot.h"
+#include "core/eigen.h"
 
 namespace motex::app {
 

@@ -4,9 +4,10 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
-#include <Eigen/Core>
 #include <array>
 #include <string>
+
+#include "core/eigen.h"
 
 namespace motex {
 

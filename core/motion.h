@@ -4,8 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/skeleton.h"
 
 namespace motex {

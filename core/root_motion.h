@@ -4,8 +4,8 @@
 // forward and sideways and its yaw rate, all in the character's own heading frame, plus
 // its height and the rest of its rotation (tilt and roll once the heading is removed).
 // Integrating the deltas gives the trajectory back.
-#include <Eigen/Core>
 
+#include "core/eigen.h"
 #include "core/motion.h"
 
 namespace motex {

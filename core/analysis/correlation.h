@@ -1,10 +1,10 @@
 #pragma once
 // Correlation between degrees of freedom (paper Sec. 4) and the foot-slide detector the
 // paper proposes (Sec. 6).
-#include <Eigen/Core>
 #include <vector>
 
 #include "core/analysis/feet.h"
+#include "core/eigen.h"
 #include "core/fk.h"
 
 namespace motex {

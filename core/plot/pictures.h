@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
+#include "core/eigen.h"
 
 namespace motex {
 

@@ -9,8 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/synth/texture.h"
 
 namespace motex {

@@ -1,12 +1,12 @@
 #include "core/synth/joint.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
 
+#include "core/eigen_dense.h"
 #include "core/fk.h"
 #include "core/synth/candidates.h"
 #include "core/synth/pixel.h"

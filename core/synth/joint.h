@@ -34,8 +34,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/synth/method_output.h"

@@ -4,11 +4,11 @@
 // of the inputs whose first `overlap` frames best match the end of what is built, and is
 // sewn on with the per-joint seam of core/synth/seam.h. Also the pieces tile and loop share:
 // column weights, the fast overlap search and the seam join with provenance.
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/synth/method_output.h"

@@ -1,11 +1,11 @@
 #include "core/synth/pca.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "core/eigen_dense.h"
 #include "core/synth/patch.h"
 #include "core/synth/tile.h"
 

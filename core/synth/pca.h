@@ -5,11 +5,11 @@
 // mean + sum_k c_k sigma_k u_k, re-timed to a real stride's duration (so a short stride is
 // not stretched to the longest one: the paper's foot-sliding problem) and joined to the one
 // before with the per-joint seam of method 3, as tile does.
-#include <Eigen/Core>
 #include <random>
 #include <vector>
 
 #include "core/analysis/strides.h"
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/synth/method_output.h"

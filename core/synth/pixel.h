@@ -19,8 +19,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/synth/method_output.h"
 #include "core/synth/synthesis.h"

@@ -24,8 +24,7 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/synth/candidates.h"
 
 namespace motex::pixel_detail {

@@ -3,9 +3,9 @@
 // frames between what is built (A) and the incoming piece (B), each joint switches from A to
 // B at its own frame; the frames are chosen by dynamic programming over the overlap error,
 // joints ordered along the kinematic tree, neighbouring joints' cuts kept close.
-#include <Eigen/Core>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/skeleton.h"
 #include "core/synth/texture.h"
 

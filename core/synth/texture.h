@@ -12,8 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/root_motion.h"

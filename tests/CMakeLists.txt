@@ -16,40 +16,31 @@ add_library(motex_catch_main OBJECT catch_main.cpp support.cpp)
 target_link_libraries(motex_catch_main PUBLIC Catch2::Catch2 PkgConfig::STB PRIVATE motex_warnings)
 target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
 
-# Unit tests of the app's editing model (app/model, no window) need motex_app_model, which
-# exists only when the app is built.
-set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files test_viewport_overlays_model)
+# Every test carries one label (README, "Tests"): core (the engine and the app's editing model,
+# no display), cli (runs motex-cli), app (opens windows: needs a display or Xvfb and OpenGL).
+# So `ctest -L core` runs anywhere.
 
-# tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
+# tests/test_<unit>.cpp: one executable per unit of core or of the app's editing model
+# (STYLE.md rule 10); the model links into all of them, it is a static library.
 file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${MOTEX_CORE_TESTS})
   get_filename_component(name ${source} NAME_WE)
-  if(name IN_LIST MOTEX_APP_MODEL_TESTS AND NOT TARGET motex_app_model)
-    continue()
-  endif()
   add_executable(${name} ${source} $<TARGET_OBJECTS:motex_catch_main>)
-  if(name IN_LIST MOTEX_APP_MODEL_TESTS)
-    target_link_libraries(${name} PRIVATE motex_app_model)
-  endif()
-  target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
+  target_link_libraries(${name} PRIVATE motex_app_model motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
   target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS})
-  if(name MATCHES "^test_cli")
-    add_dependencies(${name} motex-cli)  # these run the command-line tool
-  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
+  if(name MATCHES "^test_cli")
+    add_dependencies(${name} motex-cli)  # these run the command-line tool
+    set_tests_properties(${name} PROPERTIES LABELS cli)
+  else()
+    set_tests_properties(${name} PROPERTIES LABELS core)
+  endif()
 endforeach()
 
-# test_fuzz_regressions also replays the project-file findings: it needs the project parser of
-# the app's editing model (no GL), compiled in when the app (and motex_app_model) is not built.
-if(TARGET test_fuzz_regressions)
-  if(TARGET motex_app_model)
-    target_link_libraries(test_fuzz_regressions PRIVATE motex_app_model)
-  else()
-    target_sources(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/app/model/project_file.cpp
-                   ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp ${PROJECT_SOURCE_DIR}/app/model/synthesis_parameters.cpp)
-  endif()
-endif()
+# No layer includes one above it (core < render < app; analysis < synth; the model has no GUI).
+add_test(NAME test_layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_layering PROPERTIES LABELS core)
 
 # tests/app/test_*.cpp: the renderer and the app, under Xvfb where there is no display.
 if(MOTEX_BUILD_APP)
@@ -62,6 +53,7 @@ if(MOTEX_BUILD_APP)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     add_dependencies(${name} motex)
     add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS app)
   endforeach()
 endif()
 

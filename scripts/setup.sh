@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package motex needs to build, test and run. Idempotent:
-# packages already present are skipped by apt-get, the glTF validator is only
-# installed into the build tree when it is missing.
+# Installs every Debian package motex needs to build, test and run, and the glTF validator
+# into the build tree. Idempotent and quiet: when nothing is missing it runs neither apt-get
+# nor npm and prints nothing.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,9 +25,13 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-# Node.js may come from another repository that bundles npm; only ask Debian when absent.
+# The glTF validator (below) runs on Node.js and is installed with npm, which is needed only
+# while the validator is missing. Node.js may come from another repository that bundles npm;
+# only ask Debian when absent.
+validator_dir="$build_dir/gltf-validator"
+validator_present() { [ -f "$validator_dir/node_modules/gltf-validator/package.json" ]; }
 command -v node >/dev/null 2>&1 || missing+=(nodejs)
-command -v npm >/dev/null 2>&1 || missing+=(npm)
+validator_present || command -v npm >/dev/null 2>&1 || missing+=(npm)
 if [ "${#missing[@]}" -gt 0 ]; then
   echo "setup: installing ${missing[*]}"
   as_root apt-get update -qq
@@ -36,9 +40,8 @@ fi
 
 # The Khronos glTF-Validator (npm package gltf-validator) lives in the build tree so the
 # tests can run it on every exported file without touching the system.
-validator_dir="$build_dir/gltf-validator"
-if [ ! -f "$validator_dir/node_modules/gltf-validator/package.json" ]; then
+if ! validator_present; then
+  echo "setup: installing the glTF validator into $validator_dir"
   mkdir -p "$validator_dir"
   (cd "$validator_dir" && npm init -y >/dev/null && npm install --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10)
 fi
-echo "setup: done"

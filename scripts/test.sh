@@ -33,12 +33,15 @@ start_virtual_display() {
 
 build_and_test() {
     local dir="$1"; shift
-    bash "$here/scripts/setup.sh" "$dir"
-    start_virtual_display  # after setup, which installs Xvfb; the second phase finds DISPLAY set
     cmake -S "$here" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
     cmake --build "$dir" -j "$jobs"
     (cd "$dir" && ctest --output-on-failure -j "$jobs")
 }
+
+# Setup once for the whole run (it installs Xvfb, so it comes before the display); the
+# sanitizer phase needs nothing more than the packages and the validator of the first.
+bash "$here/scripts/setup.sh" "$here/build"
+start_virtual_display
 
 phase "normal build and tests"
 build_and_test "$here/build"

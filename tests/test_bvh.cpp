@@ -583,7 +583,7 @@ TEST_CASE("the writer orders rotation channels by rotation_order and moves the v
     m.fps = 30.0;
     m.frames.resize(1, 8);
     m.frames << 1, 2, 3, 10, 20, 30, 40, 50;
-    REQUIRE(bvh_write_problem(m).empty());
+    REQUIRE(check_bvh_writable(m).ok());
 
     const std::string text = write_bvh(m);
     CHECK(text.find("CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n") != std::string::npos);
@@ -610,7 +610,7 @@ TEST_CASE("save_bvh writes atomically and refuses what BVH cannot hold", "[bvh][
 
     Motion with_axis = m;
     with_axis.skeleton.joints[3].axis = glm::angleAxis(0.5, Vec3(0, 0, 1));
-    const std::string problem = bvh_write_problem(with_axis);
+    const std::string problem = check_bvh_writable(with_axis).error().message;
     CHECK(problem.find("non-identity axis") != std::string::npos);
     CHECK(problem.find("'" + m.skeleton.joints[3].name + "'") != std::string::npos);
     const Status refused = save_bvh(with_axis, dir + "/axis.bvh");
@@ -620,5 +620,5 @@ TEST_CASE("save_bvh writes atomically and refuses what BVH cannot hold", "[bvh][
 
     Motion bad_name = m;
     bad_name.skeleton.joints[2].name = "two\nlines";
-    CHECK(bvh_write_problem(bad_name).find("line break") != std::string::npos);
+    CHECK(check_bvh_writable(bad_name).error().message.find("line break") != std::string::npos);
 }

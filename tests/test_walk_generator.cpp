@@ -439,9 +439,10 @@ TEST_CASE("walk: invalid parameters are reported, not crashed on", "[walk]") {
     auto problem = [](auto edit) {
         WalkParams p;
         edit(p);
-        return validate_walk_params(p);
+        const Status valid = check_walk_params(p);
+        return valid ? std::string() : valid.error().message;
     };
-    CHECK(validate_walk_params(WalkParams{}).empty());
+    CHECK(check_walk_params(WalkParams{}).ok());
     CHECK_THAT(problem([](WalkParams& p) { p.strides = 0; }), Catch::StartsWith("expected strides"));
     CHECK_THAT(problem([](WalkParams& p) { p.strides = -5; }), Catch::StartsWith("expected strides"));
     CHECK_THAT(problem([](WalkParams& p) { p.fps = 0; }), Catch::StartsWith("expected fps"));

@@ -16,8 +16,8 @@ struct GenerateWalkOptions {
 };
 
 int run_generate_walk(const GenerateWalkOptions& options) {
-    if (const std::string problem = validate_walk_params(options.params); !problem.empty()) {
-        fmt::print(stderr, "motex-cli generate-walk: error: {}\n", problem);
+    if (const Status valid = check_walk_params(options.params); !valid) {
+        fmt::print(stderr, "motex-cli generate-walk: error: {}\n", valid.error().message);
         return kExitBadUsage;
     }
     const Motion walk = generate_walk(options.params);

@@ -545,17 +545,17 @@ void write_frame(const Skeleton& skeleton, const BodyPose& body, std::span<doubl
     }
 }
 
-std::string check_range(const char* name, double value, double lo, double hi) {
-    if (std::isfinite(value) && value >= lo && value <= hi) return {};
+Status check_range(const char* name, double value, double lo, double hi) {
+    if (std::isfinite(value) && value >= lo && value <= hi) return Ok{};
     char text[160];
     std::snprintf(text, sizeof text, "expected %s in [%g, %g], got %g", name, lo, hi, value);
-    return text;
+    return engine_error(text);
 }
 
 }  // namespace
 
-std::string validate_walk_params(const WalkParams& p) {
-    const std::string problems[] = {
+Status check_walk_params(const WalkParams& p) {
+    const Status checks[] = {
         check_range("strides", p.strides, 1, 2000),
         check_range("fps", p.fps, 10, 1000),
         check_range("stride_length_m", p.stride_length_m, 0.5, 1.6),
@@ -564,12 +564,12 @@ std::string validate_walk_params(const WalkParams& p) {
         check_range("arm_swing_deg", p.arm_swing_deg, 0.0, 60.0),
         check_range("step_width_cm", p.step_width_cm, 0.0, 40.0),
     };
-    for (const std::string& problem : problems)
-        if (!problem.empty()) return problem;
+    for (const Status& check : checks)
+        if (!check) return check;
     // The longest clip the variation allows (durations are clamped at 3 sigma).
     const double frames = p.strides * p.stride_duration_s * (1.0 + 3.0 * p.variation) * p.fps;
-    if (frames > kMaxFrames) return "expected at most 200000 frames (strides x stride_duration_s x fps)";
-    return {};
+    if (frames > kMaxFrames) return engine_error("expected at most 200000 frames (strides x stride_duration_s x fps)");
+    return Ok{};
 }
 
 Skeleton walk_skeleton() {
@@ -592,7 +592,7 @@ Skeleton walk_skeleton() {
 
 WalkPlan plan_walk(const WalkParams& params) {
     WalkPlan out;
-    if (!validate_walk_params(params).empty()) return out;
+    if (!check_walk_params(params)) return out;
     const Plan plan = make_plan(params);
     for (int i = 0; i <= params.strides; ++i) {
         out.stride_start_s.push_back(plan.start[plan.at(i)]);
@@ -615,10 +615,9 @@ Motion generate_walk(const WalkParams& params) {
     motion.unit = LengthUnit::centimetres();
     motion.up_axis = UpAxis::Y;
     motion.source_format = "generated";
-    const std::string problem = validate_walk_params(params);
-    if (!problem.empty()) {
+    if (Status valid = check_walk_params(params); !valid) {
         motion.frames.resize(0, motion.skeleton.channel_count());
-        motion.warnings.push_back(problem);
+        motion.warnings.push_back(valid.error().message);
         return motion;
     }
     const Plan plan = make_plan(params);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/motion.h"
 
 namespace motex {
@@ -29,9 +30,9 @@ struct WalkParams {
     double step_width_cm = 16.0;      // lateral distance between the left and right footsteps; 0..40
 };
 
-// Empty when `params` is in the documented ranges (and the clip has at most 200000 frames);
-// otherwise names the first parameter out of range, phrased "expected ...".
-std::string validate_walk_params(const WalkParams& params);
+// Ok when `params` is in the documented ranges (and the clip has at most 200000 frames);
+// otherwise an error (no file) naming the first parameter out of range, phrased "expected ...".
+Status check_walk_params(const WalkParams& params);
 
 // The ground truth of a generated walk, in the motion's unit (cm) and seconds.
 struct WalkPlan {

@@ -97,17 +97,17 @@ class BvhReader {
 public:
     BvhReader(std::string_view text, const std::string& file) : m_text(text), m_scan(text, file) {}
 
-    std::optional<Error> read(RawBvh& out) {
+    Status read(RawBvh& out) {
         m_raw = &out;
-        if (auto e = read_hierarchy()) return e;
-        if (auto e = read_motion_header()) return e;
+        if (Status s = read_hierarchy(); !s) return s;
+        if (Status s = read_motion_header(); !s) return s;
         return read_rows();
     }
 
 private:
     // HIERARCHY, then ROOT blocks until MOTION. Iterative (a stack of open joints) so a
     // deeply nested hostile file cannot overflow the call stack.
-    std::optional<Error> read_hierarchy() {
+    Status read_hierarchy() {
         TextLocation at;
         std::string_view token = m_scan.next_token(&at);
         if (!equals_ignore_case(token, "HIERARCHY")) return m_scan.error_at(at, "expected HIERARCHY, found " + describe(token));
@@ -116,7 +116,7 @@ private:
             token = m_scan.next_token(&at);
             if (open.empty()) {
                 if (equals_ignore_case(token, "ROOT")) {
-                    if (auto e = begin_joint(-1, "ROOT", open)) return e;
+                    if (Status s = begin_joint(-1, "ROOT", open); !s) return s;
                 } else if (equals_ignore_case(token, "MOTION")) {
                     if (m_raw->joints.empty()) return m_scan.error_at(at, "expected ROOT before MOTION");
                     return finish_hierarchy(at);
@@ -127,13 +127,13 @@ private:
             }
             const int current = open.back();
             if (equals_ignore_case(token, "OFFSET")) {
-                if (auto e = read_offset(current, at)) return e;
+                if (Status s = read_offset(current, at); !s) return s;
             } else if (equals_ignore_case(token, "CHANNELS")) {
-                if (auto e = read_channels(current, at)) return e;
+                if (Status s = read_channels(current, at); !s) return s;
             } else if (equals_ignore_case(token, "JOINT")) {
-                if (auto e = begin_joint(current, "JOINT", open)) return e;
+                if (Status s = begin_joint(current, "JOINT", open); !s) return s;
             } else if (equals_ignore_case(token, "End")) {
-                if (auto e = read_end_site(current)) return e;
+                if (Status s = read_end_site(current); !s) return s;
             } else if (token == "}") {
                 if (!m_raw->joints[current].has_offset)
                     return m_scan.error_at(at, "expected OFFSET in joint '" + m_raw->joints[current].name + "' before '}'");
@@ -146,14 +146,14 @@ private:
         }
     }
 
-    std::optional<Error> finish_hierarchy(TextLocation motion_at) {
+    Status finish_hierarchy(TextLocation motion_at) {
         for (const RawJoint& j : m_raw->joints) m_raw->channel_count += static_cast<int>(j.channels.size());
         if (m_raw->channel_count == 0) return m_scan.error_at(motion_at, "expected at least one channel in the hierarchy");
-        return std::nullopt;
+        return Ok{};
     }
 
     // The name is the rest of the line ("JOINT Left Hand:1.2"); a '{' may end the line.
-    std::optional<Error> begin_joint(int parent, const char* keyword, std::vector<int>& open) {
+    Status begin_joint(int parent, const char* keyword, std::vector<int>& open) {
         m_scan.skip_blanks();
         const TextLocation name_at = m_scan.location();
         std::string_view name = m_scan.rest_of_line();
@@ -166,39 +166,39 @@ private:
         if (!m_names.insert(std::string(name)).second)
             return m_scan.error_at(name_at, "expected a unique joint name, found " + quote_token(name) + " a second time");
         if (!brace_on_line)
-            if (auto e = expect_open_brace(std::string(keyword) + " " + quote_token(name))) return e;
+            if (Status s = expect_open_brace(std::string(keyword) + " " + quote_token(name)); !s) return s;
         RawJoint joint;
         joint.name = std::string(name);
         joint.parent = parent;
         m_raw->joints.push_back(std::move(joint));
         open.push_back(static_cast<int>(m_raw->joints.size()) - 1);
-        return std::nullopt;
+        return Ok{};
     }
 
-    std::optional<Error> expect_open_brace(const std::string& after) {
+    Status expect_open_brace(const std::string& after) {
         TextLocation at;
         const std::string_view token = m_scan.next_token(&at);
         if (token != "{") return m_scan.error_at(at, "expected '{' after " + after + ", found " + describe(token));
-        return std::nullopt;
+        return Ok{};
     }
 
-    std::optional<Error> read_number(double& out) {
+    Status read_number(double& out) {
         TextLocation at;
         const std::string_view token = m_scan.next_token(&at);
         if (!parse_double(token, out)) return m_scan.error_at(at, "expected a number, found " + describe(token));
-        return std::nullopt;
+        return Ok{};
     }
 
-    std::optional<Error> read_offset(int joint, TextLocation keyword_at) {
+    Status read_offset(int joint, TextLocation keyword_at) {
         RawJoint& j = m_raw->joints[joint];
         if (j.has_offset) return m_scan.error_at(keyword_at, "expected one OFFSET per joint, found a second in '" + j.name + "'");
         for (int k = 0; k < 3; ++k)
-            if (auto e = read_number(j.offset[k])) return e;
+            if (Status s = read_number(j.offset[k]); !s) return s;
         j.has_offset = true;
-        return std::nullopt;
+        return Ok{};
     }
 
-    std::optional<Error> read_channels(int joint, TextLocation keyword_at) {
+    Status read_channels(int joint, TextLocation keyword_at) {
         RawJoint& j = m_raw->joints[joint];
         if (j.has_channels)
             return m_scan.error_at(keyword_at, "expected one CHANNELS line per joint, found a second in '" + j.name + "'");
@@ -217,11 +217,11 @@ private:
             j.channels.push_back(*channel);
         }
         j.has_channels = true;
-        return std::nullopt;
+        return Ok{};
     }
 
     // "End Site { OFFSET x y z }", a leaf without channels.
-    std::optional<Error> read_end_site(int parent) {
+    Status read_end_site(int parent) {
         m_scan.skip_blanks();
         const TextLocation site_at = m_scan.location();
         std::string_view rest = m_scan.rest_of_line();
@@ -232,7 +232,7 @@ private:
         }
         if (!equals_ignore_case(rest, "Site")) return m_scan.error_at(site_at, "expected 'Site' after End, found " + describe(rest));
         if (!brace_on_line)
-            if (auto e = expect_open_brace("End Site")) return e;
+            if (Status s = expect_open_brace("End Site"); !s) return s;
         RawJoint site;
         site.parent = parent;
         site.is_end_site = true;
@@ -241,7 +241,7 @@ private:
             const std::string_view token = m_scan.next_token(&at);
             if (equals_ignore_case(token, "OFFSET") && !site.has_offset) {
                 for (int k = 0; k < 3; ++k)
-                    if (auto e = read_number(site.offset[k])) return e;
+                    if (Status s = read_number(site.offset[k]); !s) return s;
                 site.has_offset = true;
             } else if (token == "}" && site.has_offset) {
                 break;
@@ -251,7 +251,7 @@ private:
             }
         }
         m_raw->joints.push_back(std::move(site));
-        return std::nullopt;
+        return Ok{};
     }
 
     // `label` ("Frames:") as one token, as two ("Frames" ":"), or glued to its value
@@ -280,14 +280,14 @@ private:
         return m_scan.next_token_on_line(&at);
     }
 
-    std::optional<Error> expect_line_end(const char* after) {
-        if (m_scan.at_line_end()) return std::nullopt;
+    Status expect_line_end(const char* after) {
+        if (m_scan.at_line_end()) return Ok{};
         TextLocation at;
         const std::string_view token = m_scan.next_token_on_line(&at);
         return m_scan.error_at(at, std::string("expected the end of the line after ") + after + ", found " + describe(token));
     }
 
-    std::optional<Error> read_motion_header() {
+    Status read_motion_header() {
         TextLocation at;
         std::string_view glued;
         std::string_view token = m_scan.next_token(&at);
@@ -296,7 +296,7 @@ private:
         if (!parse_int(token, m_declared_frames) || m_declared_frames < 0)
             return m_scan.error_at(at, "expected a frame count, found " + describe(token));
         m_declared_frames_at = at;
-        if (auto e = expect_line_end("the frame count")) return e;
+        if (Status s = expect_line_end("the frame count"); !s) return s;
 
         token = m_scan.next_token(&at);
         const TextLocation frame_at = at;
@@ -311,7 +311,7 @@ private:
     }
 
     // One frame per non-blank line, exactly channel_count numbers each.
-    std::optional<Error> read_rows() {
+    Status read_rows() {
         const size_t channels = static_cast<size_t>(m_raw->channel_count);
         const size_t data_bytes = m_scan.remaining();
         // A value takes at least one character and one separator: the text bounds the rows
@@ -342,16 +342,16 @@ private:
 
     // The rows win over Frames:, unless Frames: claims more than the text could ever hold
     // (a truncated file, or a corrupt count).
-    std::optional<Error> check_declared_frames(size_t max_rows) {
+    Status check_declared_frames(size_t max_rows) {
         const long long rows = m_raw->rows;
-        if (m_declared_frames == rows) return std::nullopt;
+        if (m_declared_frames == rows) return Ok{};
         const std::string counts = std::to_string(m_declared_frames) + " frames but the file holds " + std::to_string(rows) + " rows";
         if (static_cast<unsigned long long>(m_declared_frames) > max_rows)
             return m_scan.error_at(m_declared_frames_at, "expected a frame count the data can hold, found " + counts);
         m_raw->warnings.push_back(m_scan.file() + ":" + std::to_string(m_declared_frames_at.line) + ":" +
                                   std::to_string(m_declared_frames_at.column) + ": warning: Frames: says " + counts +
                                   "; using " + std::to_string(rows));
-        return std::nullopt;
+        return Ok{};
     }
 
     std::string_view m_text;
@@ -569,12 +569,14 @@ private:
 
 bool is_identity(const Quat& q) { return std::abs(std::abs(q.w) - 1.0) < 1e-12; }
 
-std::string name_problem(const std::string& name) {
-    if (name.empty()) return "a joint has an empty name";
-    if (name.find_first_of("\r\n") != std::string::npos) return "joint name " + quote_token(name) + " holds a line break";
-    if (trim_blanks(name).size() != name.size()) return "joint name " + quote_token(name) + " starts or ends with a blank";
-    if (name.back() == '{') return "joint name " + quote_token(name) + " ends with '{'";
-    return {};
+Status check_joint_name(const std::string& name) {
+    if (name.empty()) return engine_error("a joint has an empty name");
+    if (name.find_first_of("\r\n") != std::string::npos)
+        return engine_error("joint name " + quote_token(name) + " holds a line break");
+    if (trim_blanks(name).size() != name.size())
+        return engine_error("joint name " + quote_token(name) + " starts or ends with a blank");
+    if (name.back() == '{') return engine_error("joint name " + quote_token(name) + " ends with '{'");
+    return Ok{};
 }
 
 }  // namespace
@@ -583,7 +585,7 @@ Result<Motion> parse_bvh(std::string_view text, const std::string& file) {
     if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
     RawBvh raw;
     BvhReader reader(text, file);
-    if (std::optional<Error> error = reader.read(raw)) return *error;
+    if (Status s = reader.read(raw); !s) return s.error();
     return build_motion(raw, file);
 }
 
@@ -593,27 +595,27 @@ Result<Motion> load_bvh(const std::string& path) {
     return parse_bvh(text, path);
 }
 
-std::string bvh_write_problem(const Motion& motion) {
-    if (std::string problem = motion.validate(); !problem.empty()) return problem;
+Status check_bvh_writable(const Motion& motion) {
+    if (std::string problem = motion.validate(); !problem.empty()) return engine_error(problem);
     for (const Joint& joint : motion.skeleton.joints) {
         if (!is_identity(joint.axis))
-            return "joint '" + joint.name + "' has a non-identity axis (bake it into the rotation channels first)";
+            return engine_error("joint '" + joint.name + "' has a non-identity axis (bake it into the rotation channels first)");
         if (!joint.is_end_site || !joint.channels.empty())
-            if (std::string problem = name_problem(joint.name); !problem.empty()) return problem;
+            if (Status s = check_joint_name(joint.name); !s) return s;
         if (joint.channels.size() > size_t(kMaxChannelsPerJoint))
-            return "joint '" + joint.name + "' has more than 6 channels";
+            return engine_error("joint '" + joint.name + "' has more than 6 channels");
         for (size_t i = 0; i < joint.channels.size(); ++i)
             if (std::count(joint.channels.begin(), joint.channels.end(), joint.channels[i]) > 1)
-                return "joint '" + joint.name + "' lists " + channel_name(joint.channels[i]) + " twice";
+                return engine_error("joint '" + joint.name + "' lists " + channel_name(joint.channels[i]) + " twice");
     }
-    return {};
+    return Ok{};
 }
 
 std::string write_bvh(const Motion& motion) { return BvhWriter(motion).write(); }
 
 Status save_bvh(const Motion& motion, const std::string& path) {
-    if (std::string problem = bvh_write_problem(motion); !problem.empty())
-        return make_error(path, "cannot write this motion as BVH: " + problem);
+    if (Status writable = check_bvh_writable(motion); !writable)
+        return make_error(path, "cannot write this motion as BVH: " + writable.error().message);
     return write_file_atomic(path, write_bvh(motion));
 }
 

@@ -12,7 +12,7 @@
 //
 // Export writes identity-axis joints only: BVH has no pre-rotation, so a joint with a
 // non-identity `axis` (ASF imports) must be baked into plain Euler channels first.
-// write_bvh ignores `axis`; save_bvh refuses such a motion (see bvh_write_problem).
+// write_bvh ignores `axis`; save_bvh refuses such a motion (see check_bvh_writable).
 #include <string>
 #include <string_view>
 
@@ -30,12 +30,12 @@ Result<Motion> load_bvh(const std::string& path);
 // (rotation channels are written in rotation_order's sequence), LF line ends, tab indents,
 // frame values with 6 decimals, offsets exactly. Joints are written depth first from each
 // root, and the data columns follow that order. End site names are not stored by BVH.
-// `motion` must pass validate() (a programmer error otherwise); check bvh_write_problem first.
+// `motion` must pass validate() (a programmer error otherwise); check check_bvh_writable first.
 std::string write_bvh(const Motion& motion);
-Status save_bvh(const Motion& motion, const std::string& path);  // atomic; refuses what bvh_write_problem names
+Status save_bvh(const Motion& motion, const std::string& path);  // atomic; refuses what check_bvh_writable names
 
-// Empty when write_bvh can represent `motion` faithfully; otherwise why not (a joint with
-// a non-identity axis, a name BVH cannot hold, more than 6 or repeated channels, ...).
-std::string bvh_write_problem(const Motion& motion);
+// Ok when write_bvh can represent `motion` faithfully; otherwise an error (no file) saying why
+// not: a joint with a non-identity axis, a name BVH cannot hold, more than 6 or repeated channels, ...
+Status check_bvh_writable(const Motion& motion);
 
 }  // namespace motex

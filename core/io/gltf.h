@@ -1,5 +1,5 @@
 #pragma once
-// glTF 2.0 skin animations, through tinygltf (the only file that includes it is gltf.cpp).
+// glTF 2.0 skin animations, through tinygltf (only gltf_read.cpp and gltf_write.cpp include it).
 #include <string>
 #include <string_view>
 

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     fuzz::expect(motion->validate().empty(), "parse_bvh accepted an invalid motion");
     fuzz::expect(motion->frames.cols() == motion->skeleton.channel_count(), "frame image width != channel count");
-    if (!bvh_write_problem(*motion).empty()) return 0;
+    if (!check_bvh_writable(*motion).ok()) return 0;
     Result<Motion> back = parse_bvh(write_bvh(*motion), "fuzz-written.bvh");
     fuzz::expect(back.ok(), "write_bvh wrote a file parse_bvh rejects");
     fuzz::expect(back->skeleton.joint_count() == motion->skeleton.joint_count(), "BVH round trip changed the joint count");

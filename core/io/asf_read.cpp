@@ -1,48 +1,23 @@
+// ASF skeletons: a raw form first (STYLE.md rule 2), then the Skeleton.
 #include "core/io/asf_amc.h"
 
-#include <cmath>
+#include <array>
 #include <limits>
 #include <optional>
 #include <unordered_map>
 
+#include "core/io/asf_amc_internal.h"
 #include "core/io/text_scanner.h"
 
 namespace motex {
 
 namespace {
 
-using Failure = std::optional<Error>;  // nullopt: the step succeeded
+using asf_amc::is_blank_text;
+using asf_amc::lower;
+using asf_amc::reject_binary;
 
 constexpr const char* kRootName = "root";
-
-// ---------------------------------------------------------------------------------------
-// Shared helpers
-
-std::string lower(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return out;
-}
-
-// Control bytes other than blanks and line breaks mean the file is not text (or is
-// truncated garbage); saying so beats a confusing "expected ..." further on.
-Failure reject_binary(std::string_view text, const std::string& file) {
-    int line = 1;
-    size_t line_start = 0;
-    for (size_t i = 0; i < text.size(); ++i) {
-        const unsigned char c = static_cast<unsigned char>(text[i]);
-        if (c == '\n' || (c == '\r' && (i + 1 >= text.size() || text[i + 1] != '\n'))) {
-            ++line;
-            line_start = i + 1;
-            continue;
-        }
-        if (c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f')
-            return make_error(file, "expected text, found the control byte " + quote_token(text.substr(i, 1)) + " (binary file?)",
-                              line, int(i - line_start) + 1);
-    }
-    return std::nullopt;
-}
 
 std::optional<ChannelType> parse_dof(std::string_view token) {
     const std::string t = lower(token);
@@ -84,9 +59,6 @@ Quat axis_rotation(const Vec3& angles_by_axis, const std::array<Axis, 3>& applie
     for (int k = 0; k < 3; ++k) angles[k] = angles_by_axis[static_cast<int>(order.axes[k])];
     return euler_to_quat(order, angles);
 }
-
-// ---------------------------------------------------------------------------------------
-// ASF: a raw form first (STYLE.md rule 2), then the Skeleton.
 
 struct RawBone {
     std::string name;
@@ -131,7 +103,7 @@ class AsfReader {
 public:
     AsfReader(std::string_view text, const std::string& file) : m_in(text, file) {}
 
-    Failure read(RawAsf& raw, std::vector<std::string>& warnings) {
+    Status read(RawAsf& raw, std::vector<std::string>& warnings) {
         m_raw = &raw;
         m_warnings = &warnings;
         while (!m_in.at_end()) {
@@ -143,29 +115,29 @@ public:
             }
             if (token.front() != ':')
                 return m_in.error_at(where, "expected a section keyword such as ':bonedata', found " + quote_token(token));
-            if (Failure f = read_section(token, where)) return f;
+            if (Status s = read_section(token, where); !s) return s;
         }
-        return std::nullopt;
+        return Ok{};
     }
 
 private:
-    Failure read_section(std::string_view keyword, TextLocation where) {
+    Status read_section(std::string_view keyword, TextLocation where) {
         const std::string k = lower(keyword);
         if (k == ":version" || k == ":name") {
             m_in.rest_of_line();
-            return std::nullopt;
+            return Ok{};
         }
         if (k == ":units") return read_units();
         if (k == ":documentation") {
             skip_section();
-            return std::nullopt;
+            return Ok{};
         }
         if (k == ":root") return read_root();
         if (k == ":bonedata") return read_bonedata();
         if (k == ":hierarchy") return read_hierarchy();
         warn(where, "unknown section " + quote_token(keyword) + " skipped");
         skip_section();
-        return std::nullopt;
+        return Ok{};
     }
 
     void warn(TextLocation where, const std::string& message) {
@@ -193,28 +165,28 @@ private:
         }
     }
 
-    Failure read_number(const std::string& what, double& out) {
+    Status read_number(const std::string& what, double& out) {
         TextLocation where;
         const std::string_view token = m_in.next_token_on_line(&where);
         if (token.empty()) return m_in.error_at(where, "expected " + what + ", found the end of the line");
         if (!parse_double(token, out)) return m_in.error_at(where, "expected " + what + ", found " + quote_token(token));
-        return std::nullopt;
+        return Ok{};
     }
 
-    Failure read_vector(const std::string& what, Vec3& out) {
+    Status read_vector(const std::string& what, Vec3& out) {
         for (int k = 0; k < 3; ++k)
-            if (Failure f = read_number(what, out[k])) return f;
-        return std::nullopt;
+            if (Status s = read_number(what, out[k]); !s) return s;
+        return Ok{};
     }
 
-    Failure expect_line_end(const std::string& after) {
+    Status expect_line_end(const std::string& after) {
         TextLocation where;
         const std::string_view token = m_in.next_token_on_line(&where);
         if (!token.empty()) return m_in.error_at(where, "expected the end of the line after " + after + ", found " + quote_token(token));
-        return std::nullopt;
+        return Ok{};
     }
 
-    Failure read_axis_order(std::array<Axis, 3>& out) {
+    Status read_axis_order(std::array<Axis, 3>& out) {
         TextLocation where;
         const std::string_view token = m_in.next_token_on_line(&where);
         RotationOrder parsed;
@@ -222,19 +194,19 @@ private:
             return m_in.error_at(where, "expected an axis order such as XYZ, found " +
                                             (token.empty() ? std::string("the end of the line") : quote_token(token)));
         out = parsed.axes;
-        return std::nullopt;
+        return Ok{};
     }
 
-    Failure read_units() {
+    Status read_units() {
         m_in.skip_line();
         TextLocation where;
         for (std::string_view key = next_keyword(where); !key.empty(); key = next_keyword(where)) {
             const std::string k = lower(key);
             if (k == "mass") {
-                if (Failure f = read_number("a mass", m_raw->mass)) return f;
+                if (Status s = read_number("a mass", m_raw->mass); !s) return s;
             } else if (k == "length") {
                 TextLocation at = m_in.location();
-                if (Failure f = read_number("a length scale", m_raw->length_scale)) return f;
+                if (Status s = read_number("a length scale", m_raw->length_scale); !s) return s;
                 if (!(m_raw->length_scale > 0.0)) return m_in.error_at(at, "expected a positive length scale");
             } else if (k == "angle") {
                 TextLocation at;
@@ -251,44 +223,44 @@ private:
                 m_in.skip_line();
                 continue;
             }
-            if (Failure f = expect_line_end("'" + k + "'")) return f;
+            if (Status s = expect_line_end("'" + k + "'"); !s) return s;
         }
-        return std::nullopt;
+        return Ok{};
     }
 
-    Failure read_root() {
+    Status read_root() {
         m_in.skip_line();
         RawRoot& root = m_raw->root;
         TextLocation where;
         for (std::string_view key = next_keyword(where); !key.empty(); key = next_keyword(where)) {
             const std::string k = lower(key);
             if (k == "order") {
-                if (Failure f = read_dofs(root.order, "a root channel such as TX or RZ")) return f;
+                if (Status s = read_dofs(root.order, "a root channel such as TX or RZ"); !s) return s;
                 continue;
             }
             if (k == "axis") {
-                if (Failure f = read_axis_order(root.axis_order)) return f;
+                if (Status s = read_axis_order(root.axis_order); !s) return s;
             } else if (k == "position") {
-                if (Failure f = read_vector("a root position coordinate", root.position)) return f;
+                if (Status s = read_vector("a root position coordinate", root.position); !s) return s;
             } else if (k == "orientation") {
-                if (Failure f = read_vector("a root orientation angle", root.orientation)) return f;
+                if (Status s = read_vector("a root orientation angle", root.orientation); !s) return s;
             } else {
                 warn(where, "unknown root keyword " + quote_token(key) + " ignored");
                 m_in.skip_line();
                 continue;
             }
-            if (Failure f = expect_line_end("'" + k + "'")) return f;
+            if (Status s = expect_line_end("'" + k + "'"); !s) return s;
         }
-        return std::nullopt;
+        return Ok{};
     }
 
     // The rest of the line as dof names (rx ry rz tx ty tz), each at most once.
-    Failure read_dofs(std::vector<ChannelType>& out, const std::string& what) {
+    Status read_dofs(std::vector<ChannelType>& out, const std::string& what) {
         out.clear();
         for (;;) {
             TextLocation where;
             const std::string_view token = m_in.next_token_on_line(&where);
-            if (token.empty()) return std::nullopt;
+            if (token.empty()) return Ok{};
             if (lower(token) == "l")
                 return m_in.error_at(where, "expected a rotation or translation dof; 'l' (bone length change) is not supported");
             const std::optional<ChannelType> dof = parse_dof(token);
@@ -299,21 +271,21 @@ private:
         }
     }
 
-    Failure read_bonedata() {
+    Status read_bonedata() {
         m_in.skip_line();
         TextLocation where;
         for (std::string_view key = next_keyword(where); !key.empty(); key = next_keyword(where)) {
             if (lower(key) != "begin") return m_in.error_at(where, "expected 'begin' of a bone, found " + quote_token(key));
-            if (Failure f = expect_line_end("'begin'")) return f;
+            if (Status s = expect_line_end("'begin'"); !s) return s;
             RawBone bone;
             bone.where = where;
-            if (Failure f = read_bone(bone)) return f;
+            if (Status s = read_bone(bone); !s) return s;
             m_raw->bones.push_back(std::move(bone));
         }
-        return std::nullopt;
+        return Ok{};
     }
 
-    Failure read_bone(RawBone& bone) {
+    Status read_bone(RawBone& bone) {
         const std::string unterminated = "expected 'end' of the bone begun at line " + std::to_string(bone.where.line);
         for (;;) {
             TextLocation where;
@@ -322,47 +294,47 @@ private:
             const std::string k = lower(key);
             if (k == "end") break;
             if (k == "begin") return m_in.error_at(where, unterminated + ", found 'begin'");
-            if (Failure f = read_bone_keyword(bone, k, key, where)) return f;
+            if (Status s = read_bone_keyword(bone, k, key, where); !s) return s;
         }
         if (bone.name.empty()) return m_in.error_at(bone.where, "expected a 'name' in the bone begun here");
         return expect_line_end("'end'");
     }
 
-    Failure read_bone_keyword(RawBone& bone, const std::string& k, std::string_view key, TextLocation where) {
+    Status read_bone_keyword(RawBone& bone, const std::string& k, std::string_view key, TextLocation where) {
         if (k == "id" || k == "bodymass" || k == "cofmass") {
             double ignored = 0.0;
-            if (Failure f = read_number("a number after '" + k + "'", ignored)) return f;
+            if (Status s = read_number("a number after '" + k + "'", ignored); !s) return s;
         } else if (k == "name") {
             TextLocation at;
             const std::string_view name = m_in.next_token_on_line(&at);
             if (name.empty()) return m_in.error_at(at, "expected a bone name");
             bone.name = std::string(name);
         } else if (k == "direction") {
-            if (Failure f = read_vector("a direction component", bone.direction)) return f;
+            if (Status s = read_vector("a direction component", bone.direction); !s) return s;
         } else if (k == "length") {
             TextLocation at = m_in.location();
-            if (Failure f = read_number("a bone length", bone.length)) return f;
+            if (Status s = read_number("a bone length", bone.length); !s) return s;
             if (bone.length < 0.0) return m_in.error_at(at, "expected a bone length of 0 or more");
         } else if (k == "axis") {
-            if (Failure f = read_vector("an axis angle", bone.axis_angles)) return f;
-            if (Failure f = read_axis_order(bone.axis_order)) return f;
+            if (Status s = read_vector("an axis angle", bone.axis_angles); !s) return s;
+            if (Status s = read_axis_order(bone.axis_order); !s) return s;
         } else if (k == "dof") {
             // Each limit belongs to the dof at its place: a second dof line would orphan them.
             if (!bone.limits.empty()) return m_in.error_at(where, "expected 'dof' before 'limits', found another 'dof' after them");
-            if (Failure f = read_dofs(bone.dofs, "a dof such as rx or tz")) return f;
-            return std::nullopt;
+            if (Status s = read_dofs(bone.dofs, "a dof such as rx or tz"); !s) return s;
+            return Ok{};
         } else if (k == "limits") {
             return read_limits(bone, where);
         } else {
             warn(where, "unknown bone keyword " + quote_token(key) + " ignored");
             m_in.skip_line();
-            return std::nullopt;
+            return Ok{};
         }
         return expect_line_end("'" + k + "'");
     }
 
     // One "(min max)" pair per dof; pairs may span lines and parentheses may stand apart.
-    Failure read_limits(RawBone& bone, TextLocation where) {
+    Status read_limits(RawBone& bone, TextLocation where) {
         if (bone.dofs.empty()) return m_in.error_at(where, "expected 'dof' before 'limits'");
         if (!bone.limits.empty()) return m_in.error_at(where, "expected one 'limits' per bone, found a second");
         const size_t needed = 2 * bone.dofs.size();
@@ -385,7 +357,7 @@ private:
         for (;;) {
             TextLocation at;
             const std::string_view token = m_in.next_token_on_line(&at);
-            if (token.empty()) return std::nullopt;
+            if (token.empty()) return Ok{};
             if (token.find_first_not_of(')') != std::string_view::npos)
                 return m_in.error_at(at, "expected the end of the line after the limits, found " + quote_token(token));
         }
@@ -404,7 +376,7 @@ private:
         return parse_double(token, out);
     }
 
-    Failure read_hierarchy() {
+    Status read_hierarchy() {
         m_in.skip_line();
         m_raw->has_hierarchy = true;
         TextLocation where;
@@ -412,7 +384,7 @@ private:
         if (lower(key) != "begin")
             return m_in.error_at(where, "expected 'begin' of the hierarchy, found " +
                                             (key.empty() ? std::string("the end of the section") : quote_token(key)));
-        if (Failure f = expect_line_end("'begin'")) return f;
+        if (Status s = expect_line_end("'begin'"); !s) return s;
         for (;;) {
             key = next_keyword(where);
             if (key.empty()) return m_in.error("expected 'end' of the hierarchy");
@@ -440,8 +412,8 @@ public:
 
     Result<Skeleton> build() {
         if (!m_raw.has_hierarchy) return make_error(m_file, "expected a ':hierarchy' section");
-        if (Failure f = index_bones()) return *f;
-        if (Failure f = link_children()) return *f;
+        if (Status s = index_bones(); !s) return s.error();
+        if (Status s = link_children(); !s) return s.error();
         add_root();
         walk_from_root();
         warn_unreached();
@@ -460,7 +432,7 @@ private:
         return make_error(m_file, std::move(message), where.line, where.column);
     }
 
-    Failure index_bones() {
+    Status index_bones() {
         for (int b = 0; b < int(m_raw.bones.size()); ++b) {
             const RawBone& bone = m_raw.bones[b];
             if (bone.name == kRootName) return error_at(bone.where, "expected a bone name other than 'root'");
@@ -469,7 +441,7 @@ private:
         }
         m_children.assign(m_raw.bones.size(), {});
         m_has_parent.assign(m_raw.bones.size(), false);
-        return std::nullopt;
+        return Ok{};
     }
 
     // A bone index, kRoot for "root", or nullopt when the name is unknown.
@@ -480,7 +452,7 @@ private:
         return it->second;
     }
 
-    Failure link_children() {
+    Status link_children() {
         for (const HierarchyLine& line : m_raw.hierarchy) {
             const std::optional<int> parent = lookup(line.parent.name);
             if (!parent) return error_at(line.parent.where, "expected a bone of ':bonedata' or 'root', found " + quote_token(line.parent.name));
@@ -493,7 +465,7 @@ private:
                 (*parent == kRoot ? m_root_children : m_children[*parent]).push_back(*c);
             }
         }
-        return std::nullopt;
+        return Ok{};
     }
 
     void add_root() {
@@ -583,164 +555,15 @@ private:
     Skeleton m_skeleton;
 };
 
-// ---------------------------------------------------------------------------------------
-// AMC
-
-class AmcReader {
-public:
-    AmcReader(std::string_view text, const std::string& file, const AsfSkeleton& asf)
-        : m_in(text, file), m_skeleton(asf.skeleton), m_degrees(asf.angles_in_degrees) {
-        for (int j = 0; j < m_skeleton.joint_count(); ++j)
-            if (!m_skeleton.joints[j].is_end_site) m_bone_joint.emplace(m_skeleton.joints[j].name, j);
-        m_seen_in_frame.assign(m_skeleton.joints.size(), 0);
-    }
-
-    Failure read(std::vector<double>& values, int& frame_count, std::vector<std::string>& warnings) {
-        m_values = &values;
-        m_warnings = &warnings;
-        read_header();
-        while (!m_in.at_end()) {
-            TextLocation where;
-            const std::string_view token = m_in.next_token(&where);
-            if (token.front() == '#') {
-                m_in.skip_line();
-                continue;
-            }
-            long long number = 0;
-            if (m_in.at_line_end() && parse_int(token, number) && !m_bone_joint.count(std::string(token))) {
-                if (Failure f = start_frame(number, where)) return f;
-                continue;
-            }
-            if (Failure f = read_bone_line(token, where)) return f;
-        }
-        if (m_frames == 0) return m_in.error("expected at least one frame (a frame number line followed by one line per bone)");
-        if (Failure f = check_frame_complete(m_in.location())) return f;
-        warn_sequence();
-        frame_count = m_frames;
-        return std::nullopt;
-    }
-
-private:
-    void read_header() {
-        while (!m_in.at_end()) {
-            const std::string_view token = m_in.peek_token();
-            if (token.front() == '#') {
-                m_in.skip_line();
-                continue;
-            }
-            if (token.front() != ':') return;
-            TextLocation where;
-            const std::string k = lower(m_in.next_token(&where));
-            if (k == ":degrees") {
-                m_degrees = true;
-            } else if (k == ":radians") {
-                m_degrees = false;
-            } else if (k != ":fully-specified") {
-                warn(where, "unknown header keyword " + quote_token(k) + " ignored");
-            }
-            m_in.skip_line();
-        }
-    }
-
-    void warn(TextLocation where, const std::string& message) {
-        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " + message);
-    }
-
-    Failure start_frame(long long number, TextLocation where) {
-        if (m_frames > 0) {
-            if (Failure f = check_frame_complete(where)) return f;
-            if (number != m_frame_number + 1) {
-                if (m_out_of_sequence == 0) {
-                    m_first_gap = where;
-                    m_first_gap_expected = m_frame_number + 1;
-                    m_first_gap_found = number;
-                }
-                ++m_out_of_sequence;
-            }
-        }
-        m_frame_number = number;
-        ++m_frames;
-        m_values->resize(m_values->size() + size_t(m_skeleton.channel_count()), 0.0);
-        return std::nullopt;
-    }
-
-    // Every joint with channels needs its line; a missing one would leave a hole in the image.
-    Failure check_frame_complete(TextLocation where) const {
-        for (int j = 0; j < m_skeleton.joint_count(); ++j) {
-            const Joint& joint = m_skeleton.joints[j];
-            if (joint.channels.empty() || m_seen_in_frame[j] == m_frames) continue;
-            return m_in.error_at(where, "expected a line for bone " + quote_token(joint.name) + " in frame " + std::to_string(m_frame_number));
-        }
-        return std::nullopt;
-    }
-
-    Failure read_bone_line(std::string_view name, TextLocation where) {
-        if (m_frames == 0) return m_in.error_at(where, "expected a frame number, found " + quote_token(name));
-        const auto it = m_bone_joint.find(std::string(name));
-        if (it == m_bone_joint.end())
-            return m_in.error_at(where, "expected a bone of the ASF skeleton, found " + quote_token(name) + " (does the AMC belong to this ASF?)");
-        const int j = it->second;
-        const Joint& joint = m_skeleton.joints[j];
-        if (m_seen_in_frame[j] == m_frames)
-            return m_in.error_at(where, "expected each bone once per frame, found " + quote_token(name) + " twice in frame " + std::to_string(m_frame_number));
-        m_seen_in_frame[j] = m_frames;
-        const size_t row = size_t(m_frames - 1) * size_t(m_skeleton.channel_count());
-        const size_t count = joint.channels.size();
-        for (size_t i = 0; i < count; ++i) {
-            TextLocation at;
-            const std::string_view token = m_in.next_token_on_line(&at);
-            double value = 0.0;
-            if (token.empty())
-                return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) + ", found " + std::to_string(i));
-            if (!parse_double(token, value))
-                return m_in.error_at(at, "expected a number for bone " + quote_token(name) + ", found " + quote_token(token));
-            if (is_rotation(joint.channels[i]) && !m_degrees) value = degrees(value);
-            (*m_values)[row + size_t(joint.first_column) + i] = value;
-        }
-        TextLocation at;
-        const std::string_view extra = m_in.next_token_on_line(&at);
-        if (!extra.empty())
-            return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) + ", found more: " + quote_token(extra));
-        return std::nullopt;
-    }
-
-    void warn_sequence() {
-        if (m_out_of_sequence == 0) return;
-        warn(m_first_gap, "frame numbers are out of sequence at " + std::to_string(m_out_of_sequence) + " place(s) (first: expected " +
-                              std::to_string(m_first_gap_expected) + ", found " + std::to_string(m_first_gap_found) +
-                              "); frames are kept in file order");
-    }
-
-    TextScanner m_in;
-    const Skeleton& m_skeleton;
-    bool m_degrees;
-    std::unordered_map<std::string, int> m_bone_joint;
-    std::vector<int> m_seen_in_frame;  // the 1-based frame in which each joint last had a line
-    std::vector<double>* m_values = nullptr;
-    std::vector<std::string>* m_warnings = nullptr;
-    int m_frames = 0;
-    long long m_frame_number = 0;
-    int m_out_of_sequence = 0;
-    TextLocation m_first_gap;
-    long long m_first_gap_expected = 0;
-    long long m_first_gap_found = 0;
-};
-
-bool is_blank_text(std::string_view text) {
-    for (char c : text)
-        if (c != ' ' && c != '\t' && c != '\r' && c != '\n' && c != '\v' && c != '\f') return false;
-    return true;
-}
-
 }  // namespace
 
 Result<AsfSkeleton> parse_asf(std::string_view text, const std::string& file) {
     if (is_blank_text(text)) return make_error(file, "expected an ASF skeleton, the file is empty");
-    if (Failure f = reject_binary(text, file)) return *f;
+    if (Status s = reject_binary(text, file); !s) return s.error();
     AsfSkeleton out;
     RawAsf raw;
     AsfReader reader(text, file);
-    if (Failure f = reader.read(raw, out.warnings)) return *f;
+    if (Status s = reader.read(raw, out.warnings); !s) return s.error();
     Result<Skeleton> skeleton = SkeletonBuilder(raw, file, out.warnings).build();
     if (!skeleton) return skeleton.error();
     out.skeleton = std::move(skeleton).value();
@@ -756,37 +579,6 @@ Result<AsfSkeleton> load_asf(const std::string& path) {
     std::string text;
     if (Status s = read_text_file(path, text); !s) return s.error();
     return parse_asf(text, path);
-}
-
-Result<Motion> parse_amc(std::string_view text, const std::string& file, const AsfSkeleton& skeleton, double fps) {
-    if (!(fps > 0.0) || !std::isfinite(fps)) return make_error(file, "expected a positive frame rate, got " + std::to_string(fps));
-    if (is_blank_text(text)) return make_error(file, "expected AMC frames, the file is empty");
-    if (Failure f = reject_binary(text, file)) return *f;
-    std::vector<double> values;
-    int frame_count = 0;
-    Motion motion;
-    motion.warnings = skeleton.warnings;
-    AmcReader reader(text, file, skeleton);
-    if (Failure f = reader.read(values, frame_count, motion.warnings)) return *f;
-
-    motion.skeleton = skeleton.skeleton;
-    motion.fps = fps;
-    motion.unit = skeleton.unit;
-    motion.up_axis = UpAxis::Y;
-    motion.source_format = "asf/amc";
-    const int channels = motion.skeleton.channel_count();
-    motion.frames = Eigen::Map<const FrameImage>(values.data(), frame_count, channels);
-    motion.unwrap_angles();
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(file, problem);
-    return motion;
-}
-
-Result<Motion> load_amc(const std::string& amc_path, const std::string& asf_path, double fps) {
-    Result<AsfSkeleton> skeleton = load_asf(asf_path);
-    if (!skeleton) return skeleton.error();
-    std::string text;
-    if (Status s = read_text_file(amc_path, text); !s) return s.error();
-    return parse_amc(text, amc_path, *skeleton, fps);
 }
 
 }  // namespace motex

@@ -1,5 +1,5 @@
-// glTF 2.0 import (skin + animation -> Skeleton + frame image) and export (joint nodes, a
-// skin, a bone mesh and one animation), through tinygltf. The only file that includes it.
+// glTF 2.0 import (skin + animation -> Skeleton + frame image) through tinygltf; the export
+// is gltf_write.cpp. These two are the only files that include tinygltf.
 #include "core/io/gltf.h"
 
 #include <nlohmann/json.hpp>
@@ -13,7 +13,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "core/fk.h"
 #include "core/io/atomic_file.h"
@@ -24,8 +23,12 @@ namespace motex {
 
 namespace {
 
+// A check of the model in memory names no file; parse_gltf puts the path on its error.
+Error model_error(std::string message) { return make_error("", std::move(message)); }
+Error in_file(const std::string& path, const Status& failed) { return make_error(path, failed.error().message); }
+
 // ---------------------------------------------------------------------------------------
-// Shared: rigid transforms (translation + rotation) of nodes.
+// Rigid transforms (translation + rotation) of nodes.
 
 struct Rigid {
     Vec3 translation{0.0};
@@ -106,34 +109,34 @@ NodeTrs rest_trs(const tinygltf::Node& node) {
 }
 
 // Reads a float (or normalized integer) accessor into `out`, `components` values per
-// element. Returns an empty string on success, otherwise what is wrong.
-std::string read_accessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out) {
+// element. Its errors name no file: parse_gltf puts the path on every model error.
+Status read_accessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out) {
     const std::string name = "accessor " + std::to_string(index);
-    if (index < 0 || index >= static_cast<int>(model.accessors.size())) return "expected an accessor index, got " + std::to_string(index);
+    if (index < 0 || index >= static_cast<int>(model.accessors.size())) return model_error("expected an accessor index, got " + std::to_string(index));
     const tinygltf::Accessor& accessor = model.accessors[index];
-    if (accessor.sparse.isSparse) return name + ": sparse accessors are not supported";
+    if (accessor.sparse.isSparse) return model_error(name + ": sparse accessors are not supported");
     if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(accessor.type)) != components)
-        return name + ": expected " + std::to_string(components) + " components per element";
+        return model_error(name + ": expected " + std::to_string(components) + " components per element");
     const int component_size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(accessor.componentType));
     const bool is_float = accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
     const bool is_normalized_int = accessor.normalized && component_size > 0 && component_size <= 2;
-    if (!is_float && !is_normalized_int) return name + ": expected float or normalized integer components";
+    if (!is_float && !is_normalized_int) return model_error(name + ": expected float or normalized integer components");
     if (accessor.bufferView < 0 || accessor.bufferView >= static_cast<int>(model.bufferViews.size()))
-        return name + ": expected a buffer view";
+        return model_error(name + ": expected a buffer view");
     const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return name + ": expected a buffer";
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return model_error(name + ": expected a buffer");
     const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
 
     const size_t element_size = size_t(component_size) * size_t(components);
     const size_t stride = view.byteStride != 0 ? view.byteStride : element_size;
     const size_t count = accessor.count;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
-        return name + ": buffer view out of range of its buffer";
-    if (count == 0) return name + ": expected at least one element";
+        return model_error(name + ": buffer view out of range of its buffer");
+    if (count == 0) return model_error(name + ": expected at least one element");
     if (stride < element_size || accessor.byteOffset > view.byteLength ||
         (count - 1) > (view.byteLength - accessor.byteOffset) / stride ||
         (count - 1) * stride + element_size > view.byteLength - accessor.byteOffset)
-        return name + ": out of range of its buffer view (" + std::to_string(count) + " elements)";
+        return model_error(name + ": out of range of its buffer view (" + std::to_string(count) + " elements)");
 
     out.resize(count * size_t(components));
     const unsigned char* base = data.data() + view.byteOffset + accessor.byteOffset;
@@ -147,13 +150,13 @@ std::string read_accessor(const tinygltf::Model& model, int index, int component
                 case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p / 255.0; break;
                 case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t i; std::memcpy(&i, p, 2); v = std::max(i / 32767.0, -1.0); break; }
                 case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t i; std::memcpy(&i, p, 2); v = i / 65535.0; break; }
-                default: return name + ": unsupported component type";
+                default: return model_error(name + ": unsupported component type");
             }
-            if (!std::isfinite(v)) return name + ": expected finite numbers";
+            if (!std::isfinite(v)) return model_error(name + ": expected finite numbers");
             out[e * size_t(components) + size_t(c)] = v;
         }
     }
-    return {};
+    return Ok{};
 }
 
 enum class TrsPath { Translation, Rotation, Scale };
@@ -216,7 +219,7 @@ void apply_track_value(const Track& track, const std::vector<double>& v, NodeTrs
 }
 
 // Reads every TRS channel of the animation; "weights" channels are skipped.
-std::string read_tracks(const tinygltf::Model& model, const tinygltf::Animation& animation, std::vector<Track>& tracks) {
+Status read_tracks(const tinygltf::Model& model, const tinygltf::Animation& animation, std::vector<Track>& tracks) {
     for (size_t c = 0; c < animation.channels.size(); ++c) {
         const tinygltf::AnimationChannel& channel = animation.channels[c];
         const std::string where = "animation channel " + std::to_string(c);
@@ -226,36 +229,37 @@ std::string read_tracks(const tinygltf::Model& model, const tinygltf::Animation&
         else if (channel.target_path == "scale") track.path = TrsPath::Scale;
         else continue;
         if (channel.target_node < 0 || channel.target_node >= static_cast<int>(model.nodes.size()))
-            return where + ": expected a target node index, got " + std::to_string(channel.target_node);
+            return model_error(where + ": expected a target node index, got " + std::to_string(channel.target_node));
         if (channel.sampler < 0 || channel.sampler >= static_cast<int>(animation.samplers.size()))
-            return where + ": expected a sampler index, got " + std::to_string(channel.sampler);
+            return model_error(where + ": expected a sampler index, got " + std::to_string(channel.sampler));
         const tinygltf::AnimationSampler& sampler = animation.samplers[channel.sampler];
         track.node = channel.target_node;
         track.interpolation = sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation;
         if (track.interpolation != "LINEAR" && track.interpolation != "STEP" && track.interpolation != "CUBICSPLINE")
-            return where + ": expected interpolation LINEAR, STEP or CUBICSPLINE, got " + quote_token(track.interpolation);
-        if (std::string e = read_accessor(model, sampler.input, 1, track.times); !e.empty()) return where + " input: " + e;
-        if (std::string e = read_accessor(model, sampler.output, track.width(), track.values); !e.empty())
-            return where + " output: " + e;
+            return model_error(where + ": expected interpolation LINEAR, STEP or CUBICSPLINE, got " + quote_token(track.interpolation));
+        if (Status s = read_accessor(model, sampler.input, 1, track.times); !s)
+            return model_error(where + " input: " + s.error().message);
+        if (Status s = read_accessor(model, sampler.output, track.width(), track.values); !s)
+            return model_error(where + " output: " + s.error().message);
         const size_t per_key = track.interpolation == "CUBICSPLINE" ? 3 : 1;
         if (track.values.size() != track.times.size() * per_key * size_t(track.width()))
-            return where + ": expected " + std::to_string(track.times.size() * per_key) + " output values, one per key time";
+            return model_error(where + ": expected " + std::to_string(track.times.size() * per_key) + " output values, one per key time");
         for (size_t k = 1; k < track.times.size(); ++k)
-            if (track.times[k] < track.times[k - 1]) return where + ": expected increasing key times";
+            if (track.times[k] < track.times[k - 1]) return model_error(where + ": expected increasing key times");
         tracks.push_back(std::move(track));
     }
-    return {};
+    return Ok{};
 }
 
 // Parent of every node, -1 for roots; fails on a node with two parents or a cycle.
-std::string node_parents(const tinygltf::Model& model, std::vector<int>& parents) {
+Status node_parents(const tinygltf::Model& model, std::vector<int>& parents) {
     const int count = static_cast<int>(model.nodes.size());
     parents.assign(size_t(count), -1);
     for (int n = 0; n < count; ++n) {
         for (int child : model.nodes[n].children) {
-            if (child < 0 || child >= count) return "node " + std::to_string(n) + ": expected a child node index, got " + std::to_string(child);
-            if (child == n) return "the node hierarchy has a cycle through node " + std::to_string(n);
-            if (parents[child] != -1) return "node " + std::to_string(child) + " has more than one parent";
+            if (child < 0 || child >= count) return model_error("node " + std::to_string(n) + ": expected a child node index, got " + std::to_string(child));
+            if (child == n) return model_error("the node hierarchy has a cycle through node " + std::to_string(n));
+            if (parents[child] != -1) return model_error("node " + std::to_string(child) + " has more than one parent");
             parents[child] = n;
         }
     }
@@ -269,10 +273,10 @@ std::string node_parents(const tinygltf::Model& model, std::vector<int>& parents
             state[p] = 1;
             walk.push_back(p);
         }
-        if (p >= 0 && state[p] == 1) return "the node hierarchy has a cycle through node " + std::to_string(p);
+        if (p >= 0 && state[p] == 1) return model_error("the node hierarchy has a cycle through node " + std::to_string(p));
         for (int w : walk) state[w] = 2;
     }
-    return {};
+    return Ok{};
 }
 
 std::string unique_joint_name(const tinygltf::Node& node, int node_index, std::map<std::string, int>& used) {
@@ -289,12 +293,12 @@ struct JointLayout {
     std::vector<int> parent;         // skeleton joint -> parent skeleton joint or -1
 };
 
-std::string layout_joints(const tinygltf::Skin& skin, const std::vector<int>& node_parent, JointLayout& layout) {
+Status layout_joints(const tinygltf::Skin& skin, const std::vector<int>& node_parent, JointLayout& layout) {
     std::map<int, int> skin_slot;  // node -> position in skin.joints
     for (size_t i = 0; i < skin.joints.size(); ++i) {
         const int node = skin.joints[i];
-        if (node < 0 || node >= static_cast<int>(node_parent.size())) return "skin: expected a joint node index, got " + std::to_string(node);
-        if (!skin_slot.emplace(node, static_cast<int>(i)).second) return "skin: node " + std::to_string(node) + " is listed twice";
+        if (node < 0 || node >= static_cast<int>(node_parent.size())) return model_error("skin: expected a joint node index, got " + std::to_string(node));
+        if (!skin_slot.emplace(node, static_cast<int>(i)).second) return model_error("skin: node " + std::to_string(node) + " is listed twice");
     }
     std::vector<int> joint_parent_slot(skin.joints.size(), -1);
     for (size_t i = 0; i < skin.joints.size(); ++i)
@@ -320,7 +324,7 @@ std::string layout_joints(const tinygltf::Skin& skin, const std::vector<int>& no
         layout.parent.push_back(parent_slot < 0 ? -1 : skeleton_index[parent_slot]);
         for (auto it = child_slots[slot].rbegin(); it != child_slots[slot].rend(); ++it) stack.push_back(*it);
     }
-    return {};
+    return Ok{};
 }
 
 // Global rigid transforms of every node for one set of local TRS values (scale dropped).
@@ -367,7 +371,7 @@ std::string_view json_text(std::string_view bytes, bool binary) {
 }
 
 // Size checks before tinygltf allocates anything (its JSON conversion recurses on nesting).
-std::optional<Error> check_model_size(std::string_view bytes, const std::string& path, bool binary) {
+Status check_model_size(std::string_view bytes, const std::string& path, bool binary) {
     if (bytes.size() > std::numeric_limits<unsigned int>::max())
         return make_error(path, "expected a glTF file below 4 GB, got " + std::to_string(bytes.size()) + " bytes");
     const std::string_view json = json_text(bytes, binary);
@@ -376,7 +380,7 @@ std::optional<Error> check_model_size(std::string_view bytes, const std::string&
         return make_error(path, "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep (at byte " +
                                     std::to_string(offset) + ")");
     }
-    return std::nullopt;
+    return Ok{};
 }
 
 // External buffers: regular files only (a FIFO or a device would block or never end), no
@@ -403,7 +407,7 @@ bool external_file_exists(const std::string& path, void*) {
 
 Result<tinygltf::Model> read_model(std::string_view bytes, const std::string& path, std::vector<std::string>& warnings) {
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
-    if (std::optional<Error> e = check_model_size(bytes, path, binary)) return *e;
+    if (Status s = check_model_size(bytes, path, binary); !s) return s.error();
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&external_file_exists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile, nullptr});
     // Textures are of no use to a skeleton; skip decoding them.
@@ -509,11 +513,11 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
     if (skin.joints.empty()) return make_error(path, "expected joints in skin " + std::to_string(options.skin));
 
     std::vector<int> parents;
-    if (std::string e = node_parents(model, parents); !e.empty()) return make_error(path, e);
+    if (Status s = node_parents(model, parents); !s) return in_file(path, s);
     JointLayout layout;
-    if (std::string e = layout_joints(skin, parents, layout); !e.empty()) return make_error(path, e);
+    if (Status s = layout_joints(skin, parents, layout); !s) return in_file(path, s);
     std::vector<Track> tracks;
-    if (std::string e = read_tracks(model, model.animations[options.animation], tracks); !e.empty()) return make_error(path, e);
+    if (Status s = read_tracks(model, model.animations[options.animation], tracks); !s) return in_file(path, s);
     if (tracks.empty()) return make_error(path, "expected translation, rotation or scale channels in animation " + std::to_string(options.animation));
 
     double start = std::numeric_limits<double>::infinity(), end = -start;
@@ -569,309 +573,6 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
     motion.warnings = std::move(warnings);
     if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, "expected a well-formed skeleton: " + problem);
     return motion;
-}
-
-// ---------------------------------------------------------------------------------------
-// Export.
-
-namespace {
-
-// Z-up motions are turned to Y up by a -90 degree rotation about X: (x, y, z) -> (x, z, -y).
-Quat up_conversion(const Motion& motion) {
-    return motion.up_axis == UpAxis::Z ? glm::angleAxis(radians(-90.0), Vec3(1.0, 0.0, 0.0)) : Quat(1.0, 0.0, 0.0, 0.0);
-}
-
-// Appends typed data to the one binary buffer, one 4-byte-aligned buffer view per accessor.
-class BufferBuilder {
-public:
-    explicit BufferBuilder(tinygltf::Model& model) : m_model(model) {
-        m_model.buffers.assign(1, tinygltf::Buffer());
-    }
-
-    int add_floats(const std::vector<float>& values, int type, bool with_bounds, int target = 0) {
-        const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
-        const int view = add_view(values.data(), values.size() * sizeof(float), target);
-        tinygltf::Accessor accessor;
-        accessor.bufferView = view;
-        accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-        accessor.type = type;
-        accessor.count = values.size() / size_t(components);
-        if (with_bounds) {
-            accessor.minValues.assign(size_t(components), std::numeric_limits<double>::infinity());
-            accessor.maxValues.assign(size_t(components), -std::numeric_limits<double>::infinity());
-            for (size_t i = 0; i < values.size(); ++i) {
-                const size_t c = i % size_t(components);
-                accessor.minValues[c] = std::min(accessor.minValues[c], double(values[i]));
-                accessor.maxValues[c] = std::max(accessor.maxValues[c], double(values[i]));
-            }
-        }
-        m_model.accessors.push_back(std::move(accessor));
-        return static_cast<int>(m_model.accessors.size()) - 1;
-    }
-
-    // Unsigned joint indices, VEC4: bytes when they fit, shorts otherwise.
-    int add_joint_indices(const std::vector<int>& values, int max_index) {
-        const bool bytes = max_index < 256;
-        std::vector<unsigned char> raw;
-        for (int v : values) {
-            if (bytes) raw.push_back(static_cast<unsigned char>(v));
-            else {
-                const uint16_t s = static_cast<uint16_t>(v);
-                raw.push_back(static_cast<unsigned char>(s & 0xff));
-                raw.push_back(static_cast<unsigned char>(s >> 8));
-            }
-        }
-        const int view = add_view(raw.data(), raw.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
-        tinygltf::Accessor accessor;
-        accessor.bufferView = view;
-        accessor.componentType = bytes ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE : TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-        accessor.type = TINYGLTF_TYPE_VEC4;
-        accessor.count = values.size() / 4;
-        m_model.accessors.push_back(std::move(accessor));
-        return static_cast<int>(m_model.accessors.size()) - 1;
-    }
-
-private:
-    int add_view(const void* bytes, size_t size, int target) {
-        std::vector<unsigned char>& data = m_model.buffers[0].data;
-        while (data.size() % 4 != 0) data.push_back(0);
-        tinygltf::BufferView view;
-        view.buffer = 0;
-        view.byteOffset = data.size();
-        view.byteLength = size;
-        view.target = target;
-        const unsigned char* p = static_cast<const unsigned char*>(bytes);
-        data.insert(data.end(), p, p + size);
-        m_model.bufferViews.push_back(std::move(view));
-        return static_cast<int>(m_model.bufferViews.size()) - 1;
-    }
-
-    tinygltf::Model& m_model;
-};
-
-void push(std::vector<float>& out, const Vec3& v) {
-    out.push_back(static_cast<float>(v.x));
-    out.push_back(static_cast<float>(v.y));
-    out.push_back(static_cast<float>(v.z));
-}
-
-// Any unit vector perpendicular to `d`.
-Vec3 perpendicular(const Vec3& d) {
-    const Vec3 helper = std::abs(d.y) < 0.9 ? Vec3(0.0, 1.0, 0.0) : Vec3(1.0, 0.0, 0.0);
-    return glm::normalize(glm::cross(d, helper));
-}
-
-struct BoneMesh {
-    std::vector<float> positions, normals;
-    std::vector<int> joints;
-    std::vector<float> weights;
-};
-
-// A flat-shaded octahedron from `a` to `b`, its waist at 15 % of the length, rigid to `joint`.
-void add_bone(BoneMesh& mesh, const Vec3& a, const Vec3& b, double radius, int joint) {
-    const Vec3 axis = glm::normalize(b - a);
-    const Vec3 u = perpendicular(axis), v = glm::cross(axis, u);
-    const Vec3 waist = a + (b - a) * 0.15;
-    const Vec3 ring[4] = {waist + u * radius, waist + v * radius, waist - u * radius, waist - v * radius};
-    auto triangle = [&](const Vec3& p0, const Vec3& p1, const Vec3& p2) {
-        const Vec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-        for (const Vec3* p : {&p0, &p1, &p2}) {
-            push(mesh.positions, *p);
-            push(mesh.normals, n);
-            mesh.joints.insert(mesh.joints.end(), {joint, 0, 0, 0});
-            mesh.weights.insert(mesh.weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
-        }
-    };
-    for (int i = 0; i < 4; ++i) {
-        const Vec3& r0 = ring[i];
-        const Vec3& r1 = ring[(i + 1) % 4];
-        triangle(a, r1, r0);  // counter-clockwise seen from outside
-        triangle(b, r0, r1);
-    }
-}
-
-BoneMesh build_bone_mesh(const Skeleton& skeleton, const std::vector<Vec3>& rest_world) {
-    BoneMesh mesh;
-    double height = 0.0;
-    for (const Vec3& p : rest_world) height = std::max(height, glm::length(p - rest_world[0]));
-    for (int j = 0; j < skeleton.joint_count(); ++j) {
-        const int parent = skeleton.joints[j].parent;
-        if (parent < 0) continue;
-        const double length = glm::length(rest_world[j] - rest_world[parent]);
-        if (length < 1e-6) continue;
-        add_bone(mesh, rest_world[parent], rest_world[j], std::min(0.12 * length, 0.05 * std::max(height, length)), parent);
-    }
-    if (mesh.positions.empty()) {  // a lone joint or only zero-length bones: a small marker on the root
-        const Vec3 root = rest_world[0];
-        add_bone(mesh, root - Vec3(0.0, 0.05, 0.0), root + Vec3(0.0, 0.05, 0.0), 0.03, 0);
-    }
-    return mesh;
-}
-
-Result<tinygltf::Model> build_model(const Motion& motion) {
-    const Skeleton& skeleton = motion.skeleton;
-    const int joint_count = skeleton.joint_count();
-    const double scale = motion.unit.metres_per_unit;
-    const Quat up = up_conversion(motion);
-    const Quat up_inverse = glm::conjugate(up);
-    auto convert_point = [&](const Vec3& p) { return up * (p * scale); };
-    auto convert_rotation = [&](const Quat& q) { return up * q * up_inverse; };
-
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "motex";
-    BufferBuilder buffers(model);
-
-    // Joint nodes: rest pose = offsets only (identity rotations), as the bind pose below.
-    std::vector<Vec3> rest_world(static_cast<size_t>(joint_count));
-    for (int j = 0; j < joint_count; ++j) {
-        const Joint& joint = skeleton.joints[j];
-        tinygltf::Node node;
-        node.name = joint.name;
-        const Vec3 offset = convert_point(joint.offset);
-        node.translation = {offset.x, offset.y, offset.z};
-        rest_world[j] = joint.parent < 0 ? offset : rest_world[joint.parent] + offset;
-        if (joint.parent >= 0) model.nodes[joint.parent].children.push_back(j);
-        model.nodes.push_back(std::move(node));
-    }
-
-    // Skin: inverse bind matrices undo each joint's rest world translation.
-    tinygltf::Skin skin;
-    skin.name = "skeleton";
-    std::vector<float> inverse_binds;
-    for (int j = 0; j < joint_count; ++j) {
-        skin.joints.push_back(j);
-        const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-rest_world[j].x), float(-rest_world[j].y), float(-rest_world[j].z), 1};
-        inverse_binds.insert(inverse_binds.end(), m, m + 16);
-    }
-    skin.inverseBindMatrices = buffers.add_floats(inverse_binds, TINYGLTF_TYPE_MAT4, false);
-    std::vector<int> roots;
-    for (int j = 0; j < joint_count; ++j)
-        if (skeleton.joints[j].parent < 0) roots.push_back(j);
-    if (roots.size() == 1) skin.skeleton = roots[0];
-    model.skins.push_back(std::move(skin));
-
-    // The bone mesh sits on a root node of its own: a skinned mesh ignores its node's parents.
-    const BoneMesh bones = build_bone_mesh(skeleton, rest_world);
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.attributes["POSITION"] = buffers.add_floats(bones.positions, TINYGLTF_TYPE_VEC3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes["NORMAL"] = buffers.add_floats(bones.normals, TINYGLTF_TYPE_VEC3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes["JOINTS_0"] = buffers.add_joint_indices(bones.joints, joint_count - 1);
-    primitive.attributes["WEIGHTS_0"] = buffers.add_floats(bones.weights, TINYGLTF_TYPE_VEC4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
-    tinygltf::Mesh mesh;
-    mesh.name = "bones";
-    mesh.primitives.push_back(std::move(primitive));
-    model.meshes.push_back(std::move(mesh));
-    tinygltf::Node mesh_node;
-    mesh_node.name = "bones";
-    mesh_node.mesh = 0;
-    mesh_node.skin = 0;
-    model.nodes.push_back(std::move(mesh_node));
-
-    tinygltf::Scene scene;
-    scene.nodes = roots;
-    scene.nodes.push_back(joint_count);
-    model.scenes.push_back(std::move(scene));
-    model.defaultScene = 0;
-
-    // Animation: key times 0, 1/fps, ...; one rotation track per animated joint, translation
-    // tracks for joints with position channels.
-    const int frames = motion.frame_count();
-    if (frames > 0) {
-        std::vector<float> times(static_cast<size_t>(frames));
-        for (int t = 0; t < frames; ++t) times[t] = static_cast<float>(t / motion.fps);
-        tinygltf::Animation animation;
-        animation.name = "motion";
-        const int input = buffers.add_floats(times, TINYGLTF_TYPE_SCALAR, true);
-        auto add_track = [&](int node, const char* path, const std::vector<float>& values, int type) {
-            tinygltf::AnimationSampler sampler;
-            sampler.input = input;
-            sampler.output = buffers.add_floats(values, type, false);
-            sampler.interpolation = "LINEAR";
-            animation.samplers.push_back(std::move(sampler));
-            tinygltf::AnimationChannel channel;
-            channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-            channel.target_node = node;
-            channel.target_path = path;
-            animation.channels.push_back(std::move(channel));
-        };
-        for (int j = 0; j < joint_count; ++j) {
-            const Joint& joint = skeleton.joints[j];
-            if (joint.is_end_site || joint.channels.empty()) continue;
-            std::vector<float> rotations, translations;
-            Quat previous(1.0, 0.0, 0.0, 0.0);
-            for (int t = 0; t < frames; ++t) {
-                const JointTransform local = local_transform(joint, frame_span(motion.frames, t));
-                Quat q = glm::normalize(convert_rotation(local.rotation));
-                if (glm::dot(q, previous) < 0.0) q = -q;  // keep neighbours on one hemisphere for slerp
-                previous = q;
-                rotations.insert(rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-                if (joint.has_position_channels()) push(translations, convert_point(local.position));
-            }
-            add_track(j, "rotation", rotations, TINYGLTF_TYPE_VEC4);
-            if (joint.has_position_channels()) add_track(j, "translation", translations, TINYGLTF_TYPE_VEC3);
-        }
-        if (!animation.channels.empty()) model.animations.push_back(std::move(animation));
-    }
-    return model;
-}
-
-// Percent-encodes a file name for use as a relative URI.
-std::string uri_encode(const std::string& name) {
-    static const char* kHex = "0123456789ABCDEF";
-    std::string out;
-    for (unsigned char c : name) {
-        if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') out += static_cast<char>(c);
-        else {
-            out += '%';
-            out += kHex[c >> 4];
-            out += kHex[c & 15];
-        }
-    }
-    return out;
-}
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
-
-}  // namespace
-
-Status save_gltf(const Motion& motion, const std::string& path) {
-    const std::string ext = lower_extension(path);
-    if (ext != ".gltf" && ext != ".glb") return make_error(path, "expected a file name ending in .gltf or .glb");
-    if (motion.skeleton.joint_count() == 0) return make_error(path, "expected a motion with at least one joint");
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, "cannot export an invalid motion: " + problem);
-    if (!(motion.fps > 0.0) || !(motion.unit.metres_per_unit > 0.0)) return make_error(path, "expected a positive fps and length unit");
-
-    Result<tinygltf::Model> built = build_model(motion);
-    if (!built) return built.error();
-    tinygltf::Model& model = built.value();
-    tinygltf::TinyGLTF writer;
-    std::ostringstream stream;
-
-    if (ext == ".glb") {
-        if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) return make_error(path, "tinygltf could not serialize the model");
-        return write_file_atomic(path, stream.str());
-    }
-
-    // .gltf: tinygltf's stream writer only embeds buffers as data URIs, so serialize without
-    // the bytes and point the buffer at the .bin written beside the file.
-    const std::filesystem::path bin_path = std::filesystem::path(path).replace_extension(".bin");
-    std::vector<unsigned char> bin_bytes;
-    bin_bytes.swap(model.buffers[0].data);
-    if (!writer.WriteGltfSceneToStream(&model, stream, true, false)) return make_error(path, "tinygltf could not serialize the model");
-    nlohmann::json document = nlohmann::json::parse(stream.str(), nullptr, false);
-    if (document.is_discarded() || !document.contains("buffers")) return make_error(path, "tinygltf produced unreadable JSON");
-    document["buffers"][0] = {{"byteLength", bin_bytes.size()}, {"uri", uri_encode(bin_path.filename().string())}};
-
-    if (Status written = write_file_atomic(bin_path.string(), std::string_view(reinterpret_cast<const char*>(bin_bytes.data()), bin_bytes.size()));
-        !written)
-        return written;
-    return write_file_atomic(path, document.dump(1) + "\n");
 }
 
 }  // namespace motex

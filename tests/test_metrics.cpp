@@ -413,20 +413,3 @@ TEST_CASE("metrics JSON has the keys with units", "[metrics][json]") {
     const Novelty nov{150, 1.25};
     CHECK(metrics_json(nov) == nlohmann::json{{"longest_replay_frames", 150}, {"longest_replay_s", 1.25}});
 }
-
-TEST_CASE("metrics figures of the real walks", "[.figures]") {
-    struct Clip {
-        const char* path;
-        const char* asf;
-        bool tpose;
-    };
-    for (const Clip& c : {Clip{"cmu-bvh/motion-viewer/07_05.bvh", "", true}, Clip{"cmu-bvh/pybvh/cmu_12_01_walk.bvh", "", true},
-                          Clip{"bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh", "", false},
-                          Clip{"cmu-amc/mocapPlayer/07_05-walk.amc", kAsf07, false}}) {
-        Motion m = load(c.path, c.asf);
-        if (c.tpose) m = without_first_frame(m);
-        const MotionMetrics r = compute_metrics(m);
-        std::printf("%s: skate %.4f sliding %.3f mm mean jerk %.0f p99 %.0f m/s^3, %.1f ms\n", c.path, r.skate->ratio,
-                    r.skate->sliding_mm, r.jerk.mean_m_s3, r.jerk.p99_m_s3, r.elapsed_ms);
-    }
-}

@@ -3,10 +3,10 @@
 // methods: the inputs stacked into one frame list, the candidate frames (input frames with a
 // whole neighbourhood before them in their own clip), the seed block's draw, and the run
 // limit that keeps a channel from replaying the input verbatim.
-#include <Eigen/Core>
 #include <utility>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/random.h"
 #include "core/synth/texture.h"
 

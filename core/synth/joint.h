@@ -11,10 +11,10 @@
 // scaled to unit standard deviation, over the number of columns. Units are weighted by the RV
 // coefficient of their per-frame vectors (correlation) or by tree distance (physical). A
 // chosen quaternion goes back to Euler channels near the previous output frame's.
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/synth/method.h"

@@ -13,10 +13,10 @@
 // measured on columns scaled to unit standard deviation over the inputs, so a root speed in
 // length units per second and an angle in degrees count alike. Root deltas are columns like
 // any other.
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/synth/method.h"
 #include "core/synth/settings.h"

@@ -8,7 +8,6 @@
 // cannot place are rescored with the definition's double sums, so the picks are exact. The
 // blocks of a frame may go to several threads (core/thread_pool.h); the output is the same
 // for any count.
-#include <Eigen/Core>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/synth/candidates.h"
 
 namespace motex {

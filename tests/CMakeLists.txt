@@ -47,7 +47,7 @@ if(TARGET test_fuzz_regressions)
     target_link_libraries(test_fuzz_regressions PRIVATE motex_app_model)
   else()
     target_sources(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/app/model/project_file.cpp
-                   ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp ${PROJECT_SOURCE_DIR}/app/model/synthesis_parameters.cpp)
+                   ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp)
   endif()
 endif()
 

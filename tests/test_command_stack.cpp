@@ -289,7 +289,7 @@ TEST_CASE("bad project files are errors that name the file and what was expected
         {project_with(", \"trim\": [50, 10]"), "expected clips[0].trim first <= last"},
         {project_with("", ", \"current\": 3"), "expected current (a clip index)"},
         {project_with("", ", \"synthesis\": {\"method\": \"magic\"}"), "expected method pixel, patch, tile, pca or joint"},
-        {project_with("", ", \"synthesis\": {\"overlap\": 0}"), "expected overlap between 1 and 10000"},
+        {project_with("", ", \"synthesis\": {\"overlap\": 0}"), "expected overlap between 1 and 2048"},
         {project_with(", \"marks\": [10, 600]"), "expected marks between 0 and 516, got 600"},
         {"{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"missing.bvh\"}]}", "missing.bvh"},
     };
@@ -399,7 +399,7 @@ TEST_CASE("scripts run through the editor and stop at the first bad line", "[app
             {"assert-marks 1,2", "edit.script:2: error: assert-marks: expected marks 1,2, got none"},
             {"jump 4", "edit.script:2: error: expected a command ("},
             {"redo", "edit.script:2: error: redo: expected something to redo"},
-            {"set pca 1,x", "edit.script:2: error: set: expected pca as comma-separated"},
+            {"set pca 1,x", "edit.script:2: error: set: expected pca_coefficients as comma-separated"},
             {"frame 517", "edit.script:2: error: frame: expected a frame between 0 and 516, got 517"},
             {"open-project /no/such/p.motex.json", "edit.script:2: error: open-project: /no/such/p.motex.json"},
         };

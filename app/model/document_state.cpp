@@ -10,14 +10,6 @@ int DocumentState::find_clip(const std::string& path) const {
     return -1;
 }
 
-bool operator==(const SynthesisSettings& a, const SynthesisSettings& b) {
-    return a.method == b.method && a.frames == b.frames && a.seed == b.seed && a.neighborhood == b.neighborhood &&
-           a.weighting == b.weighting && a.top_k == b.top_k && a.physical_radius == b.physical_radius &&
-           a.epsilon == b.epsilon && a.brute_force == b.brute_force && a.overlap == b.overlap && a.min_jump == b.min_jump &&
-           a.patch_frames == b.patch_frames && a.blend == b.blend && a.stride_order == b.stride_order &&
-           a.pca_coefficients == b.pca_coefficients && a.boundaries == b.boundaries && a.cleanup == b.cleanup;
-}
-
 bool operator==(const DocumentState& a, const DocumentState& b) {
     return a.clips == b.clips && a.current == b.current && a.in_place == b.in_place && a.synthesis == b.synthesis;
 }

@@ -34,7 +34,6 @@ struct DocumentState {
     int find_clip(const std::string& path) const;
 };
 
-bool operator==(const SynthesisSettings& a, const SynthesisSettings& b);
 bool operator==(const DocumentState& a, const DocumentState& b);
 
 // The path as the state stores it: absolute and lexically normal.

@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "app/model/commands.h"
-#include "app/model/synthesis_parameters.h"
 #include "core/io/motion_file.h"
 #include "core/root_motion.h"
 #include "core/synth/tile.h"
@@ -143,8 +142,7 @@ Status Editor::set_in_place(bool in_place) {
 
 Status Editor::set_parameter(const std::string& name, const std::string& value, int drag_id) {
     SynthesisSettings settings = m_state.synthesis;
-    if (std::string problem = set_synthesis_parameter(settings, name, value); !problem.empty())
-        return make_error("", problem);
+    if (Status set = motex::set_parameter(settings, name, value); !set) return set;
     if (settings == m_state.synthesis) return Ok{};
     push(make_set_synthesis(m_state, name, std::move(settings), drag_id));
     return Ok{};

@@ -44,7 +44,7 @@ public:
     // Keeps frames first..last (inclusive) of the current clip.
     Status set_trim(int first, int last);
     Status set_in_place(bool in_place);
-    // One synthesis parameter by name (app/model/synthesis_parameters.h).
+    // One synthesis parameter by name (core/synth/settings.h set_parameter).
     Status set_parameter(const std::string& name, const std::string& value, int drag_id = 0);
 
     bool undo();

@@ -5,11 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/model/synthesis_parameters.h"
-#include "core/synth/settings_json.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_limits.h"
 #include "core/io/text_scanner.h"
+#include "core/synth/settings_json.h"
 
 namespace motex::app {
 
@@ -34,15 +33,12 @@ std::string resolved_path(const std::string& stored, const fs::path& folder) {
     return lexically_normal_path(p.is_absolute() ? p : folder / p);
 }
 
-// The engine's settings JSON without what a project keeps elsewhere: stride boundaries are
-// each clip's marks, and the brute-force reference is a check, not a setting to reopen.
+// Every parameter of the table; the stride boundaries are each clip's marks, stored there.
 json project_settings_json(const SynthesisSettings& s) {
     json out = motex::settings_json(s);
     out.erase("boundaries");
-    out.erase("brute_force");
     return out;
 }
-
 
 // Reads the fields of one JSON object, remembering the first thing that was wrong.
 class Reader {
@@ -131,39 +127,16 @@ ClipState read_clip(Reader& r, const json& value, size_t index, const fs::path& 
     return clip;
 }
 
-// Scalars go through the same text parser as `set PARAM VALUE`, so the ranges are the same.
+// Each parameter through the table's checks, so a project accepts what `set` accepts. Files
+// before the table spelled pca_coefficients "pca"; the table reads that as an alias.
 void read_settings(Reader& r, const json& value, SynthesisSettings& settings) {
     if (!value.is_object()) {
         r.fail("expected \"synthesis\" to be an object of parameters");
         return;
     }
     for (const auto& [key, item] : value.items()) {
-        std::string text;
-        if (key == "pca_coefficients" || key == "stride_order") {
-            if (!item.is_array()) {
-                r.fail("expected synthesis." + key + " to be an array of numbers");
-                return;
-            }
-            for (const json& n : item) {
-                if (!n.is_number()) {
-                    r.fail("expected synthesis." + key + " to hold numbers, got " + n.dump());
-                    return;
-                }
-                text += (text.empty() ? "" : ",") + n.dump();
-            }
-        } else if (item.is_string()) {
-            text = item.get<std::string>();
-        } else if (item.is_boolean()) {
-            text = item.get<bool>() ? "on" : "off";
-        } else if (item.is_number()) {
-            text = item.dump();
-        } else {
-            r.fail("expected synthesis." + key + " to be a number, a name or true/false, got " + item.dump());
-            return;
-        }
-        const std::string name = key == "pca_coefficients" ? "pca" : key;
-        if (std::string problem = set_synthesis_parameter(settings, name, text); !problem.empty()) {
-            r.fail(problem + " (in \"synthesis\")");
+        if (Status set = set_parameter_json(settings, key, item); !set) {
+            r.fail(set.error().message + " (in \"synthesis\")");
             return;
         }
     }

@@ -13,8 +13,6 @@ namespace motex {
 
 namespace {
 
-constexpr const char* kMethodNames[] = {"pixel", "patch", "tile", "pca", "joint"};
-
 class StageClock {
 public:
     explicit StageClock(std::map<std::string, double>& timings) : m_timings(timings) {}
@@ -77,29 +75,6 @@ Texture output_texture(const Texture& first_input, TextureMatrix values) {
 }
 
 }  // namespace
-
-const char* method_name(Method m) { return kMethodNames[static_cast<int>(m)]; }
-
-bool parse_method(const std::string& name, Method& out) {
-    for (int i = 0; i < static_cast<int>(std::size(kMethodNames)); ++i)
-        if (name == kMethodNames[i]) {
-            out = static_cast<Method>(i);
-            return true;
-        }
-    return false;
-}
-
-const char* weighting_name(Weighting w) { return w == Weighting::Physical ? "physical" : "correlation"; }
-
-bool parse_weighting(const std::string& name, Weighting& out) {
-    if (name == "physical")
-        out = Weighting::Physical;
-    else if (name == "correlation")
-        out = Weighting::Correlation;
-    else
-        return false;
-    return true;
-}
 
 Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
                                    const std::atomic<bool>* cancel) {

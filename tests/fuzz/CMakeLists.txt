@@ -2,12 +2,11 @@
 # top-level CMakeLists instruments every target for coverage, ASan and UBSan, and these
 # executables link libFuzzer's main. Run them with scripts/fuzz.sh.
 
-# The project file parser lives in the app's editing model; its three sources need no GL, so
+# The project file parser lives in the app's editing model; its two sources need no GL, so
 # they are compiled here and the fuzz build can leave the app out (MOTEX_BUILD_APP=OFF).
 add_library(motex_fuzz_project_model STATIC
   ${PROJECT_SOURCE_DIR}/app/model/project_file.cpp
-  ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp
-  ${PROJECT_SOURCE_DIR}/app/model/synthesis_parameters.cpp)
+  ${PROJECT_SOURCE_DIR}/app/model/document_state.cpp)
 target_link_libraries(motex_fuzz_project_model PUBLIC motex_core PRIVATE motex_warnings)
 
 set(MOTEX_FUZZ_TARGETS fuzz_bvh fuzz_asf fuzz_amc fuzz_gltf fuzz_project fuzz_numbers)

@@ -1,15 +1,15 @@
 // libFuzzer target: the number and list parsers behind the command line and `set PARAM
 // VALUE`: parse_double and parse_int (checked against the standard library), frame lists
-// (core/io/frame_list.h) and the synthesis parameter parser (app/model/synthesis_parameters.h).
+// (core/io/frame_list.h) and the synthesis parameter parser (core/synth/settings.h).
 // The first input byte picks the frame count for frame lists; the rest is the text.
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string>
 
-#include "app/model/synthesis_parameters.h"
 #include "core/io/frame_list.h"
 #include "core/io/text_scanner.h"
+#include "core/synth/settings.h"
 #include "fuzz_support.h"
 
 using namespace motex;
@@ -50,10 +50,10 @@ void check_frame_list(std::string_view text, int frame_count) {
 }
 
 void check_parameters(const std::string& text) {
-    for (const std::string& name : app::synthesis_parameter_names()) {
+    for (const Parameter& parameter : synthesis_parameters()) {
         SynthesisSettings settings;
-        if (app::set_synthesis_parameter(settings, name, text).empty())
-            fuzz::expect(app::check_synthesis_settings(settings).empty(), "set_synthesis_parameter accepted an out-of-range value");
+        if (set_parameter(settings, parameter.name, text).ok())
+            fuzz::expect(validate(settings).ok(), "set_parameter accepted an out-of-range value");
     }
 }
 

@@ -21,9 +21,9 @@
 #include <thread>
 
 #include "app/cli/commands.h"
+#include "app/cli/parameter_flags.h"
 #include "app/cli/quality.h"
 #include "core/io/atomic_file.h"
-#include "core/synth/patch.h"
 #include "core/synth/synthesis.h"
 
 namespace motex::cli {
@@ -37,8 +37,8 @@ struct BatchOptions {
     std::string asf;
     double fps = 0.0;
     bool keep_rest_frame = false;
-    std::string method = "patch";
-    SynthesisSettings settings;
+    ParameterFlags parameters;
+    SynthesisSettings settings;  // from the flags, before each clip's --seconds
     double seconds = 0.0;
     std::string out_dir;
     std::string format = "bvh";
@@ -139,6 +139,7 @@ Status synthesize_clip(const BatchOptions& options, const std::string& file, con
     row.frames_in = clip->frame_count();
     SynthesisSettings settings = options.settings;
     if (options.seconds > 0.0) settings.frames = static_cast<int>(std::lround(options.seconds * clip->fps));
+    if (Status valid = validate(settings); !valid) return make_error(file, valid.error().message);
     const std::vector<Motion> clips = {std::move(*clip)};
     Result<SynthesisResult> result = synthesize(clips, settings);
     if (!result) return make_error(file, result.error().message);
@@ -236,9 +237,8 @@ std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<
 }
 
 int run_batch(BatchOptions options) {
-    if (!parse_method(options.method, options.settings.method)) {
-        std::fprintf(stderr, "motex-cli batch: error: expected --method pixel, patch, tile, pca or joint, got '%s'\n",
-                     options.method.c_str());
+    if (Status set = options.parameters.apply(options.settings); !set) {
+        std::fprintf(stderr, "motex-cli batch: error: %s\n", set.error().message.c_str());
         return kExitBadUsage;
     }
     const std::vector<std::string> clips = collect_clips(options.inputs);
@@ -256,7 +256,7 @@ int run_batch(BatchOptions options) {
     int failed = 0;
     double first_rss = 0.0, peak = 0.0;
     for (const ClipRow& row : rows) {
-        csv += csv_row(row, options.method);
+        csv += csv_row(row, method_name(options.settings.method));
         failed += row.error.empty() ? 0 : 1;
         if (first_rss == 0.0) first_rss = row.rss_mb;
         peak = std::max(peak, row.peak_rss_mb);
@@ -285,14 +285,10 @@ Command add_batch_command(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     command->add_flag("--keep-rest-frame", o.keep_rest_frame,
                       "Keep a synthetic rest-pose first frame (cgspeed CMU BVH conversions); left out by default");
-    command->add_option("--method", o.method, "pixel, patch, tile, pca or joint (default patch)");
-    CLI::Option* frames = command->add_option("--frames", o.settings.frames, "Output length in frames (default 1200)")
-                              ->check(CLI::Range(1, kMaxSynthesisFrames));
+    o.parameters.add_to(*command);
     command->add_option("--seconds", o.seconds, "Output length in seconds of each clip's frame rate (instead of --frames)")
         ->check(CLI::PositiveNumber)
-        ->excludes(frames);
-    command->add_option("--seed", o.settings.seed, "Random seed (default 1)");
-    command->add_flag("--cleanup", o.settings.cleanup, "Lock planted feet with leg IK afterwards");
+        ->excludes(o.parameters.option("frames"));
     command->add_option("--out-dir", o.out_dir, "Folder for the outputs, OUT/<clip name>.<format> (created)")->required();
     command->add_option("--format", o.format, "bvh or glb (default bvh)")->check(CLI::IsMember({"bvh", "glb"}));
     command->add_option("--report-csv", o.report_csv,

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/parameter_flags.h"
 #include "app/cli/quality.h"
 #include "core/analysis/metrics_json.h"
 #include "core/io/atomic_file.h"
 #include "core/io/frame_list.h"
-#include "core/synth/patch.h"
 #include "core/synth/settings_json.h"
 #include "core/synth/synthesis.h"
 
@@ -21,59 +21,18 @@ namespace {
 
 struct SynthOptions {
     ClipsOptions clips;
-    SynthesisSettings settings;
-    std::string method = "patch";
-    std::string weighting = "correlation";
+    ParameterFlags parameters;
     double seconds = 0.0;
-    std::string stride_order;
-    std::string pca_coefficients;
     std::vector<std::string> boundaries;
     std::string output;
     std::string report;
 };
 
-Result<std::vector<double>> parse_numbers(const std::string& text, const std::string& flag) {
-    std::vector<double> out;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = std::min(text.find(',', start), text.size());
-        const std::string item = text.substr(start, end - start);
-        char* stop = nullptr;
-        const double value = std::strtod(item.c_str(), &stop);
-        if (item.empty() || stop != item.c_str() + item.size() || !std::isfinite(value))
-            return Error{"", 0, static_cast<int>(start) + 1,
-                         "expected a comma-separated list of numbers after " + flag + ", got '" + item + "'"};
-        out.push_back(value);
-        start = end + 1;
-    }
-    return out;
-}
-
-Result<std::vector<int>> parse_indices(const std::string& text, const std::string& flag) {
-    // Stride indices are frame-list shaped ("0,2,1", "0-3"); the bound is applied by the method.
-    Result<std::vector<int>> list = parse_frame_list(text, kMaxSynthesisFrames);
-    if (!list) return Error{"", 0, list.error().column, flag + ": " + list.error().message};
-    return list;
-}
-
-// Turns the string flags into settings; the clips are needed for --seconds and --boundaries.
+// The settings of the flags; the clips are needed for --seconds and --boundaries.
 Result<SynthesisSettings> resolve_settings(const SynthOptions& options, const std::vector<Motion>& clips) {
-    SynthesisSettings s = options.settings;
-    if (!parse_method(options.method, s.method))
-        return Error{"", 0, 0, "expected --method pixel, patch, tile, pca or joint, got '" + options.method + "'"};
-    if (!parse_weighting(options.weighting, s.weighting))
-        return Error{"", 0, 0, "expected --weighting physical or correlation, got '" + options.weighting + "'"};
+    SynthesisSettings s;
+    if (Status set = options.parameters.apply(s); !set) return set.error();
     if (options.seconds > 0.0) s.frames = static_cast<int>(std::lround(options.seconds * clips.front().fps));
-    if (!options.stride_order.empty()) {
-        Result<std::vector<int>> order = parse_indices(options.stride_order, "--strides");
-        if (!order) return order.error();
-        s.stride_order = *order;
-    }
-    if (!options.pca_coefficients.empty()) {
-        Result<std::vector<double>> coefficients = parse_numbers(options.pca_coefficients, "--pca-coeffs");
-        if (!coefficients) return coefficients.error();
-        s.pca_coefficients = *coefficients;
-    }
     if (!options.boundaries.empty() && options.boundaries.size() != clips.size())
         return Error{"", 0, 0, fmt::format("expected one --boundaries list per clip ({}), got {}", clips.size(),
                                            options.boundaries.size())};
@@ -82,6 +41,7 @@ Result<SynthesisSettings> resolve_settings(const SynthOptions& options, const st
         if (!frames) return Error{options.clips.files[c], 0, 0, "--boundaries: " + frames.error().message};
         s.boundaries.push_back(*frames);
     }
+    if (Status valid = validate(s); !valid) return valid.error();  // --seconds may give too many frames
     return s;
 }
 
@@ -146,36 +106,11 @@ int run_synth(const SynthOptions& options) {
 }
 
 void add_method_options(CLI::App& command, SynthOptions& o) {
-    SynthesisSettings& s = o.settings;
-    command.add_option("--method", o.method, "pixel, patch, tile, pca or joint (default patch)");
-    command.add_option("--frames", s.frames, "Output length in frames (default 1200)")
-        ->check(CLI::Range(1, kMaxSynthesisFrames));
+    o.parameters.add_to(command);
     command.add_option("--seconds", o.seconds, "Output length in seconds (instead of --frames)")
         ->check(CLI::PositiveNumber);
-    command.add_option("--seed", s.seed, "Random seed (default 1): same seed and parameters, same output");
-    command.add_option("--neighborhood", s.neighborhood, "pixel/joint: previous frames compared (default 20)")
-        ->check(CLI::Range(1, 1000));
-    command.add_option("--weighting", o.weighting, "pixel/joint: physical or correlation (default correlation)");
-    command.add_option("--top-k", s.top_k, "correlation weighting: only the k most correlated channels (0 = all)")
-        ->check(CLI::NonNegativeNumber);
-    command.add_option("--physical-radius", s.physical_radius, "physical weighting: columns on each side (default 2)")
-        ->check(CLI::NonNegativeNumber);
-    command.add_option("--epsilon", s.epsilon, "draw among matches within (1 + eps) of the best (default 0.1)")
-        ->check(CLI::NonNegativeNumber);
-    command.add_flag("--reference", s.brute_force, "pixel: brute-force scan (same output, slow; for checking)");
-    command.add_option("--overlap", s.overlap, "patch/tile/pca: frames of overlap cut by the seam (default 20)")
-        ->check(CLI::Range(1, kMaxOverlapFrames));
-    command.add_option("--min-jump", s.min_jump, "patch: frames a clip must jump when matching itself (default 60)")
-        ->check(CLI::NonNegativeNumber);
-    command.add_option("--patch-frames", s.patch_frames, "patch: frames copied per patch (default 120)")
-        ->check(CLI::Range(1, kMaxSynthesisFrames));
-    command.add_option("--blend", s.blend, "frames blended around each joint's cut (default 4)")
-        ->check(CLI::Range(0, kMaxOverlapFrames));
-    command.add_option("--strides", o.stride_order, "tile: stride order, e.g. 0,2,1,3 (default: random, no repeats)");
-    command.add_option("--pca-coeffs", o.pca_coefficients, "pca: coefficients in sigma, e.g. 1,-0.5 (default: random)");
     command.add_option("--boundaries", o.boundaries,
                        "Stride boundaries (right touchdowns) of each clip, e.g. 12,130,250; once per clip");
-    command.add_flag("--cleanup", s.cleanup, "Lock planted feet with leg IK afterwards");
 }
 
 }  // namespace

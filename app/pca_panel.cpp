@@ -13,7 +13,14 @@ namespace motex::app {
 
 namespace {
 
-constexpr float kSliderSigma = 4.0f;  // slider range, +-, in sigma (the parameter allows 10)
+constexpr float kPracticalSigma = 4.0f;  // the sliders' range, +-: the data's bound is near 2 to 3
+
+// The practical range, inside the table's (core/synth/settings.h), so a slider never offers a
+// coefficient that set_parameter refuses.
+float slider_sigma() {
+    const Parameter& coefficients = *find_parameter("pca_coefficients");
+    return std::min({kPracticalSigma, float(coefficients.max), float(-coefficients.min)});
+}
 
 }  // namespace
 
@@ -79,7 +86,7 @@ void PcaPanel::update(const Editor& editor) {
 }
 
 void PcaPanel::set_coefficients(Editor& editor, const std::vector<double>& coefficients, int drag_id) {
-    if (Status done = editor.set_parameter("pca", coefficients_text(coefficients), drag_id); !done)
+    if (Status done = editor.set_parameter("pca_coefficients", coefficients_text(coefficients), drag_id); !done)
         m_problem = done.error().message;
 }
 
@@ -119,19 +126,21 @@ void PcaPanel::gui(Editor& editor) {
     if (!m_problem.empty()) ImGui::TextWrapped("%s", m_problem.c_str());
 
     ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float sigma = slider_sigma();
     for (int k = 0; k < k_count; ++k) {
         ImGui::PushID(k);
         float value = float(coefficients[size_t(k)]);
         char label[48];
         std::snprintf(label, sizeof label, "c%d (%.0f%%)", k + 1, 100.0 * model.explained(k));
-        const bool changed = ImGui::SliderFloat(label, &value, -kSliderSigma, kSliderSigma, "%.2f sigma");
+        const bool changed =
+            ImGui::SliderFloat(label, &value, -sigma, sigma, "%.2f sigma", ImGuiSliderFlags_AlwaysClamp);
         if (ImGui::IsItemActivated()) m_drag_id = editor.new_drag_id();
         // The bound: how far this component may go with the others as they are.
         const ImVec2 lo = ImGui::GetItemRectMin();
         const float slider_width = ImGui::CalcItemWidth();
-        const float bound = float(std::min<double>(kSliderSigma, component_bound(coefficients, k, model.mahalanobis_bound)));
+        const float bound = float(std::min<double>(sigma, component_bound(coefficients, k, model.mahalanobis_bound)));
         for (const float edge : {-bound, bound}) {
-            const float x = lo.x + (edge + kSliderSigma) / (2.0f * kSliderSigma) * slider_width;
+            const float x = lo.x + (edge + sigma) / (2.0f * sigma) * slider_width;
             draw->AddLine(ImVec2(x, lo.y), ImVec2(x, ImGui::GetItemRectMax().y), IM_COL32(255, 200, 60, 255), 2.0f);
         }
         if (changed && double(value) != coefficients[size_t(k)]) {

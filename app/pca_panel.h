@@ -1,8 +1,8 @@
 #pragma once
 // The PCA tab (method pca, paper Sec. 5): the stride model of the current clip's explained
 // variance as bars, one slider per component in sigma with the data's own bound drawn on it,
-// and a "random coefficients" button. Every change is an undoable set_parameter of "pca"
-// (a drag is one undo step), so the live preview re-synthesizes.
+// and a "random coefficients" button. Every change is an undoable set_parameter of
+// "pca_coefficients" (a drag is one undo step), so the live preview re-synthesizes.
 #include <optional>
 #include <string>
 #include <tuple>
@@ -36,7 +36,7 @@ private:
 // as they are: sqrt(bound^2 - sum_{j != k} c_j^2), 0 when the others already exceed it.
 double component_bound(const std::vector<double>& coefficients, int k, double bound);
 
-// "0.5,-1.25,0" as set_parameter("pca") takes it.
+// "0.5,-1.25,0" as set_parameter("pca_coefficients") takes it.
 std::string coefficients_text(const std::vector<double>& coefficients);
 
 }  // namespace motex::app

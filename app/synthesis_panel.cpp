@@ -4,12 +4,13 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
 
 namespace motex::app {
 
 namespace {
-
-constexpr const char* kMethods[] = {"pixel", "patch", "tile", "pca", "joint"};
 
 // Reports a refused parameter in the status line rather than dropping it silently.
 void set(Editor& editor, SynthesisStatus& status, const char* name, const std::string& value, int drag_id = 0) {
@@ -18,8 +19,12 @@ void set(Editor& editor, SynthesisStatus& status, const char* name, const std::s
 
 }  // namespace
 
-void SynthesisPanel::int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int value,
-                                   int lo, int hi) {
+void SynthesisPanel::int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int lo,
+                                   int hi) {
+    const Parameter& parameter = *find_parameter(name);
+    const int value = editor.state().synthesis.*std::get<int SynthesisSettings::*>(parameter.field);
+    lo = std::max(lo, static_cast<int>(parameter.min));
+    hi = std::min(hi, static_cast<int>(parameter.max));
     int edited = value;
     const bool changed = ImGui::SliderInt(label, &edited, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemActivated()) m_drag_id = editor.new_drag_id();
@@ -43,27 +48,29 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
         label_room = std::max(label_room, ImGui::CalcTextSize(label).x);
     ImGui::PushItemWidth(-(label_room + ImGui::GetStyle().ItemInnerSpacing.x));
     const SynthesisSettings s = editor.state().synthesis;
+    const auto shown = [&](const char* name) { return applies_to(*find_parameter(name), s.method); };
+    std::vector<const char*> methods;
+    for (const std::string_view name : find_parameter("method")->choices) methods.push_back(name.data());  // literals
     int method = static_cast<int>(s.method);
-    if (ImGui::Combo("method", &method, kMethods, IM_ARRAYSIZE(kMethods)) && method != static_cast<int>(s.method))
-        set(editor, status, "method", kMethods[method]);
-    int_parameter(editor, status, "frames", "frames", s.frames, 60, 7200);
-    if (s.method == Method::Pixel || s.method == Method::Joint) {
-        int_parameter(editor, status, "neighborhood", "neighborhood", s.neighborhood, 1, 60);
+    if (ImGui::Combo("method", &method, methods.data(), static_cast<int>(methods.size())) &&
+        method != static_cast<int>(s.method))
+        set(editor, status, "method", methods[static_cast<size_t>(method)]);
+    // The sliders' practical ranges: what a walk of a few seconds needs, narrower than the table's.
+    int_parameter(editor, status, "frames", "frames", 60, 7200);
+    if (shown("neighborhood")) int_parameter(editor, status, "neighborhood", "neighborhood", 1, 60);
+    if (shown("weighting")) {
         bool correlation = s.weighting == Weighting::Correlation;
         if (ImGui::Checkbox("correlation weighting", &correlation))
             set(editor, status, "weighting", correlation ? "correlation" : "physical");
         if (correlation)
-            int_parameter(editor, status, "top-k (0 = all)", "top_k", s.top_k, 0, 64);
+            int_parameter(editor, status, "top-k (0 = all)", "top_k", 0, 64);
         else
-            int_parameter(editor, status, "physical radius", "physical_radius", s.physical_radius, 0, 8);
-    } else {
-        int_parameter(editor, status, "overlap", "overlap", s.overlap, 2, 60);
-        int_parameter(editor, status, "blend", "blend", s.blend, 0, 20);
-        if (s.method == Method::Patch) {
-            int_parameter(editor, status, "patch frames", "patch_frames", s.patch_frames, 10, 600);
-            int_parameter(editor, status, "minimum jump", "min_jump", s.min_jump, 0, 600);
-        }
+            int_parameter(editor, status, "physical radius", "physical_radius", 0, 8);
     }
+    if (shown("overlap")) int_parameter(editor, status, "overlap", "overlap", 2, 60);
+    if (shown("blend")) int_parameter(editor, status, "blend", "blend", 0, 20);
+    if (shown("patch_frames")) int_parameter(editor, status, "patch frames", "patch_frames", 10, 600);
+    if (shown("min_jump")) int_parameter(editor, status, "minimum jump", "min_jump", 0, 600);
     bool cleanup = s.cleanup;
     if (ImGui::Checkbox("foot cleanup", &cleanup)) set(editor, status, "cleanup", cleanup ? "on" : "off");
     ImGui::Text("seed %llu", static_cast<unsigned long long>(s.seed));

@@ -20,8 +20,9 @@ public:
     bool gui(Editor& editor, SynthesisStatus& status, float window_width);
 
 private:
-    void int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int value, int lo,
-                       int hi);
+    // A slider over the practical range [lo, hi] of parameter `name`, kept inside the table's
+    // range (core/synth/settings.h) so it never offers a value the engine refuses.
+    void int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int lo, int hi);
     int m_drag_id = 0;  // one undo step per slider drag
 };
 

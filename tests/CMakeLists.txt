@@ -18,7 +18,8 @@ target_compile_definitions(motex_catch_main PRIVATE ${MOTEX_TEST_DEFINITIONS})
 
 # Unit tests of the app's editing model (app/model, no window) need motex_app_model, which
 # exists only when the app is built.
-set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files test_viewport_overlays_model)
+set(MOTEX_APP_MODEL_TESTS test_command_stack test_app_settings test_open_files test_viewport_overlays_model
+  test_settings_table)
 
 # tests/test_<unit>.cpp: one executable per core unit (STYLE.md rule 10).
 file(GLOB MOTEX_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -33,7 +34,7 @@ foreach(source ${MOTEX_CORE_TESTS})
   endif()
   target_link_libraries(${name} PRIVATE motex_core motex_warnings Catch2::Catch2 PkgConfig::STB)
   target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS})
-  if(name MATCHES "^test_cli")
+  if(name MATCHES "^test_cli|^test_settings_table")
     add_dependencies(${name} motex-cli)  # these run the command-line tool
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

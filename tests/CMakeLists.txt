@@ -30,7 +30,7 @@ foreach(source ${MOTEX_CORE_TESTS})
   target_compile_definitions(${name} PRIVATE ${MOTEX_TEST_DEFINITIONS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
-  if(name MATCHES "^test_cli")
+  if(name MATCHES "^test_cli|^test_settings_table")
     add_dependencies(${name} motex-cli)  # these run the command-line tool
     set_tests_properties(${name} PROPERTIES LABELS cli)
   else()

@@ -87,7 +87,7 @@ TEST_CASE("scripts run through the editor and stop at the first bad line", "[app
             {"assert-marks 1,2", "edit.script:2: error: assert-marks: expected marks 1,2, got none"},
             {"jump 4", "edit.script:2: error: expected a command ("},
             {"redo", "edit.script:2: error: redo: expected something to redo"},
-            {"set pca 1,x", "edit.script:2: error: set: expected pca as comma-separated"},
+            {"set pca 1,x", "edit.script:2: error: set: expected pca_coefficients as comma-separated"},
             {"frame 517", "edit.script:2: error: frame: expected a frame between 0 and 516, got 517"},
             {"open-project /no/such/p.motex.json", "edit.script:2: error: open-project: /no/such/p.motex.json"},
         };

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
-#include "core/synth/tile.h"
+#include "core/analysis/strides.h"
+#include "core/random.h"
 
 namespace motex::app {
 
@@ -109,8 +109,8 @@ void PcaPanel::gui(Editor& editor) {
     const bool random_per_stride = coefficients.empty();
     coefficients.resize(size_t(k_count), 0.0);
     if (ImGui::Button("random coefficients")) {
-        std::mt19937_64 rng(settings.seed * 1000003ull + ++m_draws);
-        set_coefficients(editor, random_coefficients(model, rng), 0);
+        Random random(settings.seed * 1000003ull + ++m_draws);
+        set_coefficients(editor, random_coefficients(model, random), 0);
     }
     ImGui::SameLine();
     if (ImGui::Button("random per stride")) set_coefficients(editor, {}, 0);

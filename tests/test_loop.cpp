@@ -6,7 +6,7 @@
 
 #include "core/io/motion_file.h"
 #include "core/synth/loop.h"
-#include "core/synth/patch.h"
+#include "core/texture.h"
 #include "support.h"
 
 using namespace motex;

@@ -1,18 +1,17 @@
 // Quality metrics (core/analysis/metrics.h): foot skate, jerk, coverage, novelty, strides and
 // their JSON, on the real walks and the generated walk, with injected slides and jumps.
-#include <catch2/catch.hpp>
-
-#include <cmath>
 #include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "core/analysis/metrics.h"
 #include "core/analysis/metrics_json.h"
+#include "core/analysis/novelty.h"
 #include "core/io/motion_file.h"
 #include "core/percentile.h"
 #include "core/synth/patch.h"
-#include "core/synth/pixel.h"
 #include "support.h"
 
 using namespace motex;
@@ -338,10 +337,13 @@ TEST_CASE("coverage equals the brute-force window search", "[metrics]") {
 
 TEST_CASE("compute_metrics of a patch-synthesized walk", "[metrics][real]") {
     const Motion walk = load("cmu-amc/mocapPlayer/07_05-walk.amc", kAsf07);
-    SynthesisSettings settings;
+    PatchParams settings;
     settings.frames = 1200;
     settings.seed = 3;
-    Result<MethodOutput> out = synthesize_patch(walk.skeleton, {make_texture(walk)}, settings);
+    const std::vector<Texture> textures = {make_texture(walk)};
+    const std::vector<std::vector<Stride>> no_strides;
+    RunControl control;
+    Result<MethodOutput> out = synthesize_patch(MethodInput{walk.skeleton, textures, no_strides}, settings, control);
     REQUIRE(out.ok());
     Texture texture = make_texture(walk);
     texture.values = out->values;

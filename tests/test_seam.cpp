@@ -8,7 +8,7 @@
 
 #include "core/io/motion_file.h"
 #include "core/synth/seam.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 #include "support.h"
 
 using namespace motex;

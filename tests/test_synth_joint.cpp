@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "core/analysis/novelty.h"
 #include "core/fk.h"
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"

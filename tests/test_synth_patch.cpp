@@ -1,4 +1,4 @@
-// Method 3, patch synthesis (core/synth/patch.h), on the subject-07 CMU walks.
+// patch synthesis (core/synth/patch.h), on the subject-07 CMU walks.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -6,7 +6,9 @@
 #include <set>
 
 #include "core/io/motion_file.h"
+#include "core/synth/join.h"
 #include "core/synth/patch.h"
+#include "core/synth/settings.h"
 #include "support.h"
 
 using namespace motex;
@@ -35,9 +37,16 @@ const Walks& subject07() {
     return walks;
 }
 
-SynthesisSettings patch_settings(std::uint64_t seed) {
-    SynthesisSettings s;
-    s.method = Method::Patch;
+// The method alone, as the facade calls it (patch needs no strides).
+Result<MethodOutput> run_patch(const Skeleton& skeleton, const std::vector<Texture>& textures,
+                               const PatchParams& params) {
+    const std::vector<std::vector<Stride>> no_strides;
+    RunControl control;
+    return synthesize_patch(MethodInput{skeleton, textures, no_strides}, params, control);
+}
+
+PatchParams patch_settings(std::uint64_t seed) {
+    PatchParams s;
     s.frames = 1500;
     s.seed = seed;
     return s;
@@ -88,12 +97,12 @@ TEST_CASE("patch rejects bad settings and inputs", "[synth][patch]") {
     const Walks& w = subject07();
     const Skeleton& skeleton = w.motions.front().skeleton;
     const std::vector<Texture> one = {w.textures[3]};
-    auto fails_with = [&](const SynthesisSettings& s, const std::vector<Texture>& in, const std::string& text) {
-        Result<MethodOutput> r = synthesize_patch(skeleton, in, s);
+    auto fails_with = [&](const PatchParams& s, const std::vector<Texture>& in, const std::string& text) {
+        Result<MethodOutput> r = run_patch(skeleton, in, s);
         REQUIRE_FALSE(r.ok());
         CHECK_THAT(r.error().message, Catch::Contains(text));
     };
-    SynthesisSettings s = patch_settings(1);
+    PatchParams s = patch_settings(1);
     fails_with(s, {}, "expected at least one input");
     s.frames = 0;
     fails_with(s, one, "expected frames");
@@ -164,8 +173,8 @@ TEST_CASE("the overlap search equals the direct sum of squared differences", "[s
 TEST_CASE("patch grows a walk from all subject-07 walks", "[synth][patch][real]") {
     const Walks& w = subject07();
     const Skeleton& skeleton = w.motions.front().skeleton;
-    const SynthesisSettings settings = patch_settings(11);
-    Result<MethodOutput> r = synthesize_patch(skeleton, w.textures, settings);
+    const PatchParams settings = patch_settings(11);
+    Result<MethodOutput> r = run_patch(skeleton, w.textures, settings);
     REQUIRE(r.ok());
     const MethodOutput& out = r.value();
     const int n = settings.overlap;
@@ -174,11 +183,11 @@ TEST_CASE("patch grows a walk from all subject-07 walks", "[synth][patch][real]"
         CHECK(out.values.rows() == settings.frames);
         CHECK(out.values.cols() == w.textures.front().column_count());
         CHECK(out.values.allFinite());
-        Result<MethodOutput> again = synthesize_patch(skeleton, w.textures, settings);
+        Result<MethodOutput> again = run_patch(skeleton, w.textures, settings);
         REQUIRE(again.ok());
         CHECK(again->values == out.values);
         CHECK(again->provenance.frame == out.provenance.frame);
-        Result<MethodOutput> other = synthesize_patch(skeleton, w.textures, patch_settings(12));
+        Result<MethodOutput> other = run_patch(skeleton, w.textures, patch_settings(12));
         REQUIRE(other.ok());
         CHECK((other->values - out.values).cwiseAbs().maxCoeff() > 1.0);
         // (1500 - 140) / 120 -> 12 more pieces after the first block.
@@ -280,11 +289,11 @@ TEST_CASE("patch grows a walk from all subject-07 walks", "[synth][patch][real]"
 
 TEST_CASE("patch on one clip jumps at least min_jump frames", "[synth][patch][real]") {
     const Walks& w = subject07();
-    SynthesisSettings s = patch_settings(3);
+    PatchParams s = patch_settings(3);
     s.frames = 1000;
     s.min_jump = 90;
     s.epsilon = 0.0;
-    Result<MethodOutput> r = synthesize_patch(w.motions.front().skeleton, {w.textures[3]}, s);
+    Result<MethodOutput> r = run_patch(w.motions.front().skeleton, {w.textures[3]}, s);
     REQUIRE(r.ok());
     const Provenance& p = r->provenance;
     // Where a piece starts (the row after its overlap), its source frame is at least min_jump

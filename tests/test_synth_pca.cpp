@@ -1,4 +1,4 @@
-// Method 5, PCA strides (core/synth/pca.h), on CMU 07_05, the Bandai walk and the subject-07 walks.
+// pca, PCA strides (core/synth/pca.h), on CMU 07_05, the Bandai walk and the subject-07 walks.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
@@ -7,11 +7,12 @@
 #include <set>
 #include <sstream>
 
+#include "core/analysis/strides.h"
 #include "core/io/motion_file.h"
-#include "core/synth/patch.h"
+#include "core/synth/join.h"
 #include "core/synth/pca.h"
 #include "core/synth/seam.h"
-#include "core/synth/tile.h"
+#include "core/synth/settings.h"
 #include "support.h"
 
 using namespace motex;
@@ -74,9 +75,15 @@ int stride_total(const Walk& w) {
     return n;
 }
 
-SynthesisSettings pca_settings(std::uint64_t seed, int frames = 1200) {
-    SynthesisSettings s;
-    s.method = Method::Pca;
+// The method alone, as the facade calls it.
+Result<MethodOutput> run_pca(const Skeleton& skeleton, const std::vector<Texture>& textures,
+                             const std::vector<std::vector<Stride>>& strides, const PcaSynthesisParams& params) {
+    RunControl control;
+    return synthesize_pca(MethodInput{skeleton, textures, strides}, params, control);
+}
+
+PcaSynthesisParams pca_settings(std::uint64_t seed, int frames = 1200) {
+    PcaSynthesisParams s;
     s.frames = frames;
     s.seed = seed;
     return s;
@@ -209,9 +216,9 @@ int forward_column(const Texture& t) {
 
 // Synthesis checks shared by the real walks.
 void check_synthesis(const Walk& w, const char* name) {
-    const SynthesisSettings s = pca_settings(7);
+    const PcaSynthesisParams s = pca_settings(7);
     const auto start = std::chrono::steady_clock::now();
-    Result<MethodOutput> r = synthesize_pca(w.skeleton(), w.inputs, w.strides, s);
+    Result<MethodOutput> r = run_pca(w.skeleton(), w.inputs, w.strides, s);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     REQUIRE(r.ok());
     CHECK(r->values.rows() == 1200);
@@ -221,10 +228,10 @@ void check_synthesis(const Walk& w, const char* name) {
     CHECK((r->provenance.frame.array() == -1).all());
 
     // Deterministic; another seed gives another walk.
-    Result<MethodOutput> again = synthesize_pca(w.skeleton(), w.inputs, w.strides, s);
+    Result<MethodOutput> again = run_pca(w.skeleton(), w.inputs, w.strides, s);
     REQUIRE(again.ok());
     CHECK(again->values == r->values);
-    Result<MethodOutput> other = synthesize_pca(w.skeleton(), w.inputs, w.strides, pca_settings(8));
+    Result<MethodOutput> other = run_pca(w.skeleton(), w.inputs, w.strides, pca_settings(8));
     REQUIRE(other.ok());
     CHECK((other->values - r->values).cwiseAbs().maxCoeff() > 1.0);
 
@@ -308,14 +315,14 @@ TEST_CASE("pca rejects bad input", "[synth][pca]") {
     REQUIRE_FALSE(huge.ok());
     CHECK_THAT(huge.error().message, Catch::Contains("expected fewer or shorter strides"));
 
-    auto synth_fails = [&](const std::vector<std::vector<Stride>>& st, const SynthesisSettings& s,
+    auto synth_fails = [&](const std::vector<std::vector<Stride>>& st, const PcaSynthesisParams& s,
                            const std::string& text) {
-        Result<MethodOutput> r = synthesize_pca(w.skeleton(), w.inputs, st, s);
+        Result<MethodOutput> r = run_pca(w.skeleton(), w.inputs, st, s);
         REQUIRE_FALSE(r.ok());
         CHECK_THAT(r.error().message, Catch::Contains(text));
     };
     synth_fails({{}}, pca_settings(1), "expected at least one whole stride");
-    SynthesisSettings s = pca_settings(1, 0);
+    PcaSynthesisParams s = pca_settings(1, 0);
     synth_fails(w.strides, s, "expected frames");
     s = pca_settings(1, -5);
     synth_fails(w.strides, s, "expected frames");
@@ -328,9 +335,9 @@ TEST_CASE("pca rejects bad input", "[synth][pca]") {
     s.blend = -2;
     synth_fails(w.strides, s, "expected blend");
     s = pca_settings(1);
-    s.pca_coefficients = std::vector<double>(static_cast<size_t>(stride_total(w)), 0.5);  // K = S - 1
+    s.coefficients = std::vector<double>(static_cast<size_t>(stride_total(w)), 0.5);  // K = S - 1
     synth_fails(w.strides, s, "expected at most");
-    s.pca_coefficients = {std::nan("")};
+    s.coefficients = {std::nan("")};
     synth_fails(w.strides, s, "expected finite PCA coefficients");
 }
 
@@ -347,9 +354,9 @@ TEST_CASE("pca model of 07_05 reconstructs its strides", "[synth][pca][real]") {
     check_reconstruction(w, *m);
 
     // Given coefficients: every stride is the same, the mean for all zeros.
-    SynthesisSettings s = pca_settings(3, 600);
-    s.pca_coefficients = {0.0};
-    Result<MethodOutput> r = synthesize_pca(w.skeleton(), w.inputs, w.strides, s);
+    PcaSynthesisParams s = pca_settings(3, 600);
+    s.coefficients = {0.0};
+    Result<MethodOutput> r = run_pca(w.skeleton(), w.inputs, w.strides, s);
     REQUIRE(r.ok());
     const std::vector<int> durations = durations_from_notes(*r);
     REQUIRE(durations.size() >= 2);
@@ -375,11 +382,11 @@ TEST_CASE("pca on the Bandai walk: model, bound, synthesis", "[synth][pca][real]
     const double s = m->stride_count();
     CHECK(m->mahalanobis_bound == Approx((s - 1.0) / std::sqrt(s)).epsilon(1e-6));
 
-    std::mt19937_64 rng(11);
+    Random random(11);
     double farthest = 0.0, sum_sq = 0.0;
     const int draws = 4000;
     for (int i = 0; i < draws; ++i) {
-        const std::vector<double> c = random_coefficients(*m, rng);
+        const std::vector<double> c = random_coefficients(*m, random);
         REQUIRE(c.size() == static_cast<size_t>(m->component_count()));
         farthest = std::max(farthest, mahalanobis_distance(c));
         sum_sq += c[0] * c[0];

@@ -1,11 +1,12 @@
-// Method 4, stride tiles (core/synth/tile.h), on CMU 07_05 and the subject-07 walks.
+// tile, stride tiles (core/synth/tile.h), on CMU 07_05 and the subject-07 walks.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <sstream>
 
+#include "core/analysis/strides.h"
 #include "core/io/motion_file.h"
-#include "core/synth/patch.h"
+#include "core/synth/join.h"
 #include "core/synth/tile.h"
 #include "support.h"
 
@@ -28,9 +29,15 @@ const Motion& walk_07_05() {
 // Right-foot touchdowns of 07_05 (contacts at 5 cm / 0.5 m/s): strides 135-321 and 322-506.
 const std::vector<int> kBoundaries0705 = {135, 322, 507};
 
-SynthesisSettings tile_settings(std::uint64_t seed) {
-    SynthesisSettings s;
-    s.method = Method::Tile;
+// The method alone, as the facade calls it.
+Result<MethodOutput> run_tile(const Skeleton& skeleton, const std::vector<Texture>& textures,
+                              const std::vector<std::vector<Stride>>& strides, const TileParams& params) {
+    RunControl control;
+    return synthesize_tile(MethodInput{skeleton, textures, strides}, params, control);
+}
+
+TileParams tile_settings(std::uint64_t seed) {
+    TileParams s;
     s.frames = 1500;
     s.seed = seed;
     return s;
@@ -88,16 +95,15 @@ TEST_CASE("tile rejects bad strides and settings", "[synth][tile]") {
     const Motion& m = walk_07_05();
     const std::vector<Texture> inputs = {make_texture(m)};
     const std::vector<std::vector<Stride>> strides = {strides_from_boundaries(kBoundaries0705)};
-    auto fails_with = [&](const std::vector<std::vector<Stride>>& st, const SynthesisSettings& s,
-                          const std::string& text) {
-        Result<MethodOutput> r = synthesize_tile(m.skeleton, inputs, st, s);
+    auto fails_with = [&](const std::vector<std::vector<Stride>>& st, const TileParams& s, const std::string& text) {
+        Result<MethodOutput> r = run_tile(m.skeleton, inputs, st, s);
         REQUIRE_FALSE(r.ok());
         CHECK_THAT(r.error().message, Catch::Contains(text));
     };
     fails_with({{}}, tile_settings(1), "expected at least one whole stride");
     fails_with({}, tile_settings(1), "expected strides for 1 clips");
     fails_with({{Stride{500, 600}}}, tile_settings(1), "expected strides inside clip 1");
-    SynthesisSettings s = tile_settings(1);
+    TileParams s = tile_settings(1);
     s.stride_order = {0, 2};
     fails_with(strides, s, "expected stride indices in [0, 2)");
     s = tile_settings(1);
@@ -124,9 +130,9 @@ TEST_CASE("tile places whole strides of 07_05 in the given order", "[synth][tile
     Result<std::vector<std::vector<Stride>>> strides = clip_strides({m}, {kBoundaries0705});
     REQUIRE(strides.ok());
     REQUIRE(strides->front().size() == 2);
-    SynthesisSettings s = tile_settings(5);
+    TileParams s = tile_settings(5);
     s.stride_order = {1, 0, 0, 1};
-    Result<MethodOutput> r = synthesize_tile(m.skeleton, inputs, *strides, s);
+    Result<MethodOutput> r = run_tile(m.skeleton, inputs, *strides, s);
     REQUIRE(r.ok());
     CHECK(r->values.rows() == 1500);
     CHECK(r->values.allFinite());
@@ -137,7 +143,7 @@ TEST_CASE("tile places whole strides of 07_05 in the given order", "[synth][tile
     CHECK(r->seams.size() == 8);
 
     // Determinism.
-    Result<MethodOutput> again = synthesize_tile(m.skeleton, inputs, *strides, s);
+    Result<MethodOutput> again = run_tile(m.skeleton, inputs, *strides, s);
     REQUIRE(again.ok());
     CHECK(again->values == r->values);
 
@@ -162,10 +168,10 @@ TEST_CASE("tile joins after the stride end when the next stride starts too early
     const std::vector<Texture> inputs = {make_texture(m)};
     // One stride, 135..321: it repeats (nothing else to place).
     const std::vector<std::vector<Stride>> strides = {strides_from_boundaries({135, 322})};
-    SynthesisSettings s = tile_settings(2);
+    TileParams s = tile_settings(2);
     s.frames = 600;
     s.overlap = 150;  // more than the 135 frames before the stride; its end has 195 after it
-    Result<MethodOutput> r = synthesize_tile(m.skeleton, inputs, strides, s);
+    Result<MethodOutput> r = run_tile(m.skeleton, inputs, strides, s);
     REQUIRE(r.ok());
     // Block 1 (rows 0..186) whole; block 2 starts at 187 with the overlap on its first 150
     // rows: the stride continuing past 321 or its own first frames.
@@ -200,8 +206,8 @@ TEST_CASE("tile over all subject-07 walks: random order, continuous", "[synth][t
     int total = 0;
     for (const auto& s : *strides) total += static_cast<int>(s.size());
     REQUIRE(total >= 8);
-    const SynthesisSettings s = tile_settings(9);
-    Result<MethodOutput> r = synthesize_tile(clips.front().skeleton, inputs, *strides, s);
+    const TileParams s = tile_settings(9);
+    Result<MethodOutput> r = run_tile(clips.front().skeleton, inputs, *strides, s);
     REQUIRE(r.ok());
     CHECK(r->values.rows() == s.frames);
     CHECK(r->values.allFinite());
@@ -209,7 +215,7 @@ TEST_CASE("tile over all subject-07 walks: random order, continuous", "[synth][t
     REQUIRE(order.size() >= 2);
     for (size_t i = 1; i < order.size(); ++i) CHECK(order[i] != order[i - 1]);
     check_whole_strides(*r, *strides, order, s.overlap);
-    Result<MethodOutput> other = synthesize_tile(clips.front().skeleton, inputs, *strides, tile_settings(10));
+    Result<MethodOutput> other = run_tile(clips.front().skeleton, inputs, *strides, tile_settings(10));
     REQUIRE(other.ok());
     CHECK(order_from_notes(*other) != order);
 

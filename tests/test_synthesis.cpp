@@ -2,13 +2,11 @@
 // use it; cleanup against the input's foot skate; clips of one skeleton; refusals.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-
 #include "core/analysis/feet.h"
 #include "core/analysis/metrics.h"
+#include "core/analysis/novelty.h"
 #include "core/analysis/strides.h"
 #include "core/io/motion_file.h"
-#include "core/synth/pixel.h"
 #include "core/synth/synthesis.h"
 #include "support.h"
 
@@ -136,9 +134,10 @@ TEST_CASE("the facade refuses what cannot work, without throwing") {
     s.method = Method::Tile;
     s.boundaries = {{400, 100}};  // out of order
     CHECK_FALSE(synthesize({input}, s).ok());
-    std::atomic<bool> cancel{true};
+    RunControl control;
+    control.cancel();
     s = {};
-    Result<SynthesisResult> cancelled = synthesize({input}, s, &cancel);
+    Result<SynthesisResult> cancelled = synthesize({input}, s, &control);
     REQUIRE_FALSE(cancelled.ok());
-    CHECK(cancelled.error().message == "cancelled");
+    CHECK(is_cancelled(cancelled.error()));
 }

@@ -5,9 +5,9 @@
 
 #include "app/model/commands.h"
 #include "app/model/synthesis_parameters.h"
+#include "core/analysis/strides.h"
 #include "core/io/motion_file.h"
 #include "core/root_motion.h"
-#include "core/synth/tile.h"
 
 namespace motex::app {
 

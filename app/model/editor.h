@@ -39,7 +39,7 @@ public:
     Status remove_mark(int frame);
     // Moves a mark; moves with the same non-zero drag_id (new_drag_id()) merge into one undo step.
     Status move_mark(int from, int to, int drag_id = 0);
-    // Replaces the marks by the engine's right-foot touchdowns (core/synth/tile.h clip_strides).
+    // Replaces the marks by the engine's right-foot touchdowns (clip_strides, core/analysis/strides.h).
     Status detect_marks();
     // Keeps frames first..last (inclusive) of the current clip.
     Status set_trim(int first, int last);

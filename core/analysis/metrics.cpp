@@ -5,9 +5,8 @@
 #include <cmath>
 
 #include "core/analysis/contacts.h"
+#include "core/analysis/novelty.h"
 #include "core/percentile.h"
-#include "core/synth/patch.h"
-#include "core/synth/pixel.h"
 
 namespace motex {
 
@@ -112,29 +111,30 @@ constexpr Eigen::Index kCoverageBlockDoubles = Eigen::Index(8) << 20;
 // A block holds at least window x output-frames doubles; this bounds what a bad window asks for.
 constexpr int kMaxCoverageWindow = 600;
 
-std::string check_coverage_inputs(const Texture& output, const std::vector<Texture>& inputs, const CoverageParams& params) {
-    if (inputs.empty()) return "expected at least one input texture for coverage";
+Status check_coverage_inputs(const Texture& output, const std::vector<Texture>& inputs, const CoverageParams& params) {
+    if (inputs.empty()) return engine_error("expected at least one input texture for coverage");
     if (params.window_frames < 1 || params.window_frames > kMaxCoverageWindow)
-        return "expected a coverage window of 1 to " + std::to_string(kMaxCoverageWindow) + " frames, got " +
-               std::to_string(params.window_frames);
+        return engine_error("expected a coverage window of 1 to " + std::to_string(kMaxCoverageWindow) +
+                            " frames, got " + std::to_string(params.window_frames));
     if (!(params.close_fraction >= 0.0) || !std::isfinite(params.close_fraction))
-        return "expected a non-negative coverage close_fraction";
+        return engine_error("expected a non-negative coverage close_fraction");
     if (output.frame_count() < params.window_frames)
-        return "expected an output of at least " + std::to_string(params.window_frames) + " frames for coverage, got " +
-               std::to_string(output.frame_count());
-    if (!output.values.allFinite()) return "expected finite values in the output texture";
+        return engine_error("expected an output of at least " + std::to_string(params.window_frames) +
+                            " frames for coverage, got " + std::to_string(output.frame_count()));
+    if (!output.values.allFinite()) return engine_error("expected finite values in the output texture");
     for (size_t i = 0; i < inputs.size(); ++i) {
         const Texture& t = inputs[i];
         const std::string which = "input " + std::to_string(i + 1);
         if (t.values.cols() != output.values.cols() || t.columns.size() != output.columns.size())
-            return "expected " + which + " to have the output's " + std::to_string(output.values.cols()) +
-                   " texture columns, got " + std::to_string(t.values.cols());
+            return engine_error("expected " + which + " to have the output's " + std::to_string(output.values.cols()) +
+                                " texture columns, got " + std::to_string(t.values.cols()));
         for (size_t c = 0; c < t.columns.size(); ++c)
-            if (t.columns[c].root_delta != output.columns[c].root_delta || t.columns[c].is_angle != output.columns[c].is_angle)
-                return "expected " + which + " to have the same texture columns as the output";
-        if (!t.values.allFinite()) return "expected finite values in " + which;
+            if (t.columns[c].root_delta != output.columns[c].root_delta ||
+                t.columns[c].is_angle != output.columns[c].is_angle)
+                return engine_error("expected " + which + " to have the same texture columns as the output");
+        if (!t.values.allFinite()) return engine_error("expected finite values in " + which);
     }
-    return {};
+    return Ok{};
 }
 
 // Sums of n consecutive entries of `v` (v.size() - n + 1 of them).
@@ -289,8 +289,7 @@ std::vector<SeamJerk> seam_jerks(const Jerk& jerk, const std::vector<int>& seam_
 }
 
 Result<Coverage> measure_coverage(const Texture& output, const std::vector<Texture>& inputs, const CoverageParams& params) {
-    if (const std::string problem = check_coverage_inputs(output, inputs, params); !problem.empty())
-        return make_error("", problem);
+    if (Status ok = check_coverage_inputs(output, inputs, params); !ok) return ok.error();
     const Eigen::RowVectorXd weights = texture_column_weights(inputs);
     const Eigen::RowVectorXd mean = pooled_mean(inputs);
     const Eigen::Index n = params.window_frames;

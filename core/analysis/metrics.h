@@ -12,7 +12,7 @@
 #include "core/error.h"
 #include "core/fk.h"
 #include "core/motion.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 
@@ -114,7 +114,7 @@ struct Coverage {
 Result<Coverage> measure_coverage(const Texture& output, const std::vector<Texture>& inputs,
                                   const CoverageParams& params = {});
 
-// Novelty: the longest verbatim run of the provenance (longest_replay_run, core/synth/pixel.h).
+// Novelty: the longest verbatim run of the provenance (longest_replay_run, core/analysis/novelty.h).
 struct Novelty {
     int longest_run_frames = 0;
     double longest_run_s = 0.0;

@@ -2,14 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/analysis/feet.h"
 #include "core/fk.h"
 #include "core/root_motion.h"
-#include "core/synth/texture.h"
 
 namespace motex {
 
 namespace {
+
+// Ok when the marks are ascending frames of the clip.
+Status check_boundaries(const std::vector<int>& marks, int frames, size_t clip) {
+    const std::string which = "clip " + std::to_string(clip + 1);
+    for (size_t i = 0; i < marks.size(); ++i) {
+        if (marks[i] < 0 || marks[i] >= frames)
+            return engine_error("expected stride boundaries of " + which + " in [0, " + std::to_string(frames) +
+                                "), got " + std::to_string(marks[i]));
+        if (i > 0 && marks[i] <= marks[i - 1]) return engine_error("expected ascending stride boundaries in " + which);
+    }
+    return Ok{};
+}
 
 // Channels whose spread is below this (in their own unit) carry no cycle: left out.
 constexpr double kConstantSpread = 1e-9;
@@ -152,6 +165,47 @@ StrideStats stride_statistics(const Motion& motion, const std::vector<Stride>& s
     mean_std(lengths_m, stats.mean_length_m, stats.std_length_m);
     stats.mean_seconds = motion.fps > 0.0 ? stats.mean_frames / motion.fps : 0.0;
     return stats;
+}
+
+Result<std::vector<std::vector<Stride>>> clip_strides(const std::vector<Motion>& clips,
+                                                      const std::vector<std::vector<int>>& boundaries) {
+    std::vector<std::vector<Stride>> out;
+    if (!boundaries.empty()) {
+        if (boundaries.size() != clips.size())
+            return engine_error("expected stride boundaries for " + std::to_string(clips.size()) + " clips, got " +
+                                std::to_string(boundaries.size()));
+        for (size_t k = 0; k < clips.size(); ++k) {
+            if (Status ok = check_boundaries(boundaries[k], clips[k].frame_count(), k); !ok) return ok.error();
+            out.push_back(strides_from_boundaries(boundaries[k]));
+        }
+        return out;
+    }
+    for (const Motion& clip : clips) {
+        Result<Feet> feet = find_feet(clip.skeleton);
+        if (!feet) return feet.error();
+        const PoseTrack poses = forward_kinematics(clip);
+        out.push_back(strides_from_boundaries(stride_boundaries(detect_contacts(clip, poses, *feet))));
+    }
+    return out;
+}
+
+Result<std::vector<PlacedStride>> strides_in_clip_order(const std::vector<Texture>& inputs,
+                                                        const std::vector<std::vector<Stride>>& strides) {
+    if (strides.size() != inputs.size())
+        return engine_error("expected strides for " + std::to_string(inputs.size()) + " clips, got " +
+                            std::to_string(strides.size()));
+
+    std::vector<PlacedStride> all;
+    for (size_t k = 0; k < strides.size(); ++k)
+        for (const Stride& s : strides[k]) {
+            if (s.first < 0 || s.last < s.first || s.last >= inputs[k].frame_count())
+                return engine_error("expected strides inside clip " + std::to_string(k + 1) + " (" +
+                                    std::to_string(inputs[k].frame_count()) + " frames), got " +
+                                    std::to_string(s.first) + ".." + std::to_string(s.last));
+            all.push_back({static_cast<int>(k), s});
+        }
+    if (all.empty()) return engine_error("expected at least one whole stride in the input clips");
+    return all;
 }
 
 }  // namespace motex

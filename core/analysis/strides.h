@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "core/analysis/contacts.h"
+#include "core/error.h"
 #include "core/motion.h"
+#include "core/texture.h"
 
 namespace motex {
 
@@ -40,5 +42,24 @@ struct StrideStats {
     double mean_length_m = 0.0, std_length_m = 0.0;  // root travel over each stride, metres
 };
 StrideStats stride_statistics(const Motion& motion, const std::vector<Stride>& strides);
+
+// The strides of each clip: from boundaries[k] (right-foot touchdown frames, ascending,
+// inside the clip) when `boundaries` is not empty, else detected from the right foot's
+// contacts. Fails when boundaries are given for a different number of clips, are out of
+// order or out of range, or a clip's feet cannot be found.
+Result<std::vector<std::vector<Stride>>> clip_strides(const std::vector<Motion>& clips,
+                                                      const std::vector<std::vector<int>>& boundaries);
+
+// A stride with the clip it is in.
+struct PlacedStride {
+    int clip = 0;
+    Stride stride;
+};
+
+// The strides of all clips in one list, clip 0's first (what a tile stride order indexes).
+// Fails when `strides` is not one list per input, a stride lies outside its clip, or there
+// is none at all.
+Result<std::vector<PlacedStride>> strides_in_clip_order(const std::vector<Texture>& inputs,
+                                                        const std::vector<std::vector<Stride>>& strides);
 
 }  // namespace motex

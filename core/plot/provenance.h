@@ -3,7 +3,7 @@
 // image window (patches and seams become visible as changes of hue).
 #include "core/plot/colormap.h"
 #include "core/plot/pictures.h"
-#include "core/synth/texture.h"
+#include "core/provenance.h"
 
 namespace motex {
 

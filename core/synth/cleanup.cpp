@@ -288,15 +288,18 @@ double max_pin_error_mm(const Motion& motion, const PoseTrack& poses, const Foot
     return worst * motion.unit.metres_per_unit * 1000.0;
 }
 
-std::string check_leg(const Skeleton& skeleton, const FootJoints& foot, const char* side) {
+Status check_leg(const Skeleton& skeleton, const FootJoints& foot, const char* side) {
     const std::string where = std::string(" above the ") + side + " ankle";
-    if (foot.ankle < 0 || foot.ankle >= skeleton.joint_count()) return std::string("expected a ") + side + " ankle joint";
-    if (foot.knee < 0 || foot.hip < 0) return "expected a knee and a hip" + where;
-    if (skeleton.joints[size_t(foot.ankle)].parent != foot.knee || skeleton.joints[size_t(foot.knee)].parent != foot.hip)
-        return "expected the knee to be the ankle's parent and the hip the knee's" + where;
-    if (!skeleton.joints[size_t(foot.hip)].has_rotation_channels() || !skeleton.joints[size_t(foot.knee)].has_rotation_channels())
-        return "expected rotation channels on the hip and knee" + where;
-    return {};
+    if (foot.ankle < 0 || foot.ankle >= skeleton.joint_count())
+        return engine_error(std::string("expected a ") + side + " ankle joint");
+    if (foot.knee < 0 || foot.hip < 0) return engine_error("expected a knee and a hip" + where);
+    if (skeleton.joints[size_t(foot.ankle)].parent != foot.knee ||
+        skeleton.joints[size_t(foot.knee)].parent != foot.hip)
+        return engine_error("expected the knee to be the ankle's parent and the hip the knee's" + where);
+    if (!skeleton.joints[size_t(foot.hip)].has_rotation_channels() ||
+        !skeleton.joints[size_t(foot.knee)].has_rotation_channels())
+        return engine_error("expected rotation channels on the hip and knee" + where);
+    return Ok{};
 }
 
 void restore_leg(const Motion& original, const FootJoints& foot, Motion& motion) {
@@ -348,10 +351,13 @@ bool pin_skating_steps(FootPins& pins, const std::vector<bool>& skating, int rea
 // toe round the pinned heel; once the pins around it are in, the result's own skating shows
 // where. Each round pins those steps too and plans again from the input, until none is new.
 constexpr int kCleanupRounds = 4;
+// The passes over the whole motion a RunControl steps through: the input's analysis, per
+// round the two feet and the check of the result, the final measure.
+constexpr int kCleanupPasses = 2 + 3 * kCleanupRounds;
 
 }  // namespace
 
-Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) {
+Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, RunControl* control) {
     if (motion.frame_count() == 0) return make_error("", "expected a motion with at least one frame");
     if (!(motion.fps > 0.0) || !std::isfinite(motion.fps)) return make_error("", "expected a positive frame rate");
     if (!(motion.unit.metres_per_unit > 0.0) || !std::isfinite(motion.unit.metres_per_unit))
@@ -360,9 +366,16 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
     Result<Feet> feet = find_feet(motion.skeleton, params.feet);
     if (!feet) return feet.error();
     for (const auto& [foot, side] : {std::pair{feet->left, "left"}, std::pair{feet->right, "right"}})
-        if (const std::string problem = check_leg(motion.skeleton, foot, side); !problem.empty()) return make_error("", problem);
+        if (Status ok = check_leg(motion.skeleton, foot, side); !ok) return ok.error();
 
     const Motion original = motion;
+    int passes = 0;
+    // Whether to go on after one more pass; a cancelled cleanup leaves `motion` untouched.
+    const auto next_pass = [&] {
+        if (!control || control->step(++passes, kCleanupPasses)) return true;
+        motion.frames = original.frames;
+        return false;
+    };
     const PoseTrack poses = forward_kinematics(original);
     const FootContacts contacts = detect_contacts(original, poses, *feet, params.contacts);
     const SkatingSteps input_skating = skating_steps(original, poses, *feet, params.skate);
@@ -372,6 +385,7 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
     pin_skating_steps(right_pins, input_skating.right, 0, false);
     CleanupReport report;
     report.before = measure_foot_skate(original, poses, *feet, params.skate);
+    if (!next_pass()) return cancelled_error();
 
     FootPlan left, right;
     PoseTrack cleaned;
@@ -379,14 +393,17 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
         motion.frames = original.frames;
         report.left = report.right = FootCleanup{};
         left = plan_foot(original, poses, feet->left, left_pins, params);
-        right = plan_foot(original, poses, feet->right, right_pins, params);
         apply_plan(poses, feet->left, left, params.keep_foot_orientation, motion, report.left);
+        if (!next_pass()) return cancelled_error();
+        right = plan_foot(original, poses, feet->right, right_pins, params);
         apply_plan(poses, feet->right, right, params.keep_foot_orientation, motion, report.right);
+        if (!next_pass()) return cancelled_error();
         cleaned = forward_kinematics(motion);
         const SkatingSteps left_over = skating_steps(motion, cleaned, *feet, params.skate);
         const int reach = params.skate.box_filter_frames / 2;
         const bool changed_left = pin_skating_steps(left_pins, left_over.left, reach, params.pin_toes);
         const bool changed_right = pin_skating_steps(right_pins, left_over.right, reach, params.pin_toes);
+        if (!next_pass()) return cancelled_error();
         if (!changed_left && !changed_right) break;
     }
     report.after = measure_foot_skate(motion, cleaned, *feet, params.skate);
@@ -411,6 +428,10 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params) 
     }
     report.left.max_pin_error_mm = report.left.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, left);
     report.right.max_pin_error_mm = report.right.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, right);
+    if (control && !control->step(kCleanupPasses, kCleanupPasses)) {
+        motion.frames = original.frames;
+        return cancelled_error();
+    }
     return report;
 }
 

@@ -11,6 +11,7 @@
 #include "core/analysis/metrics.h"
 #include "core/error.h"
 #include "core/motion.h"
+#include "core/synth/run_control.h"
 
 namespace motex {
 
@@ -61,7 +62,9 @@ struct CleanupReport {
 // untouched) when the motion has no frames, a non-positive frame rate or unit, feet that
 // find_feet cannot find, or a leg without a hip and knee with rotation channels above the
 // ankle. Deterministic; no randomness. Cost: two to five FK passes (each round pins what the
-// previous one left skating) plus one per reverted foot.
-Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params = {});
+// previous one left skating) plus one per reverted foot. `control`, when given, is stepped
+// once per pass of a foot or of the check; a cancel returns cancelled_error() and leaves
+// `motion` untouched.
+Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params = {}, RunControl* control = nullptr);
 
 }  // namespace motex

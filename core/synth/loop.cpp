@@ -6,14 +6,12 @@
 #include <string>
 
 #include "core/analysis/strides.h"
-#include "core/synth/patch.h"
-#include "core/synth/tile.h"
+#include "core/synth/join.h"
+#include "core/synth/method_output.h"
 
 namespace motex {
 
 namespace {
-
-Error fail(const std::string& message) { return make_error("", message); }
 
 struct LoopSpan {
     int start = 0, end = 0;
@@ -39,16 +37,17 @@ private:
     LoopSpan m_best;
 };
 
-std::string check_loop_boundaries(const std::vector<int>& marks, int frames, int strides) {
+Status check_loop_boundaries(const std::vector<int>& marks, int frames, int strides) {
     for (size_t i = 0; i < marks.size(); ++i) {
         if (marks[i] < 0 || marks[i] >= frames)
-            return "expected loop boundaries in [0, " + std::to_string(frames) + "), got " + std::to_string(marks[i]);
-        if (i > 0 && marks[i] <= marks[i - 1]) return "expected ascending loop boundaries";
+            return engine_error("expected loop boundaries in [0, " + std::to_string(frames) + "), got " +
+                                std::to_string(marks[i]));
+        if (i > 0 && marks[i] <= marks[i - 1]) return engine_error("expected ascending loop boundaries");
     }
     if (static_cast<int>(marks.size()) < strides + 1)
-        return "expected at least " + std::to_string(strides + 1) + " boundaries for a loop of " +
-               std::to_string(strides) + " strides, got " + std::to_string(marks.size());
-    return {};
+        return engine_error("expected at least " + std::to_string(strides + 1) + " boundaries for a loop of " +
+                            std::to_string(strides) + " strides, got " + std::to_string(marks.size()));
+    return Ok{};
 }
 
 // Right-foot touchdowns of `clip` from its contacts; empty when they cannot be found.
@@ -65,20 +64,20 @@ std::vector<int> detected_boundaries(const Motion& clip) {
 
 Result<LoopTexture> make_loop_texture(const Skeleton& skeleton, const Texture& clip, int strides, double stride_frames,
                                       const LoopParams& params) {
-    if (const std::string problem = check_textures(skeleton, {clip}); !problem.empty()) return fail(problem);
+    if (Status ok = check_textures(skeleton, {clip}); !ok) return ok.error();
     const int frames = clip.frame_count();
     if (strides < 1 || strides > frames)
-        return fail("expected strides in [1, " + std::to_string(frames) + "], got " + std::to_string(strides));
+        return engine_error("expected strides in [1, " + std::to_string(frames) + "], got " + std::to_string(strides));
     if (params.overlap < 1 || params.overlap > frames)
-        return fail("expected overlap in [1, " + std::to_string(frames) + "], got " + std::to_string(params.overlap));
+        return engine_error("expected overlap in [1, " + std::to_string(frames) + "], got " +
+                            std::to_string(params.overlap));
     const int n = params.overlap;
 
     const Eigen::RowVectorXd weights = texture_column_weights({clip});
     const TextureMatrix weighted = clip.values.array().rowwise() * weights.array();
     SpanSearch search(weighted, n);
     if (!params.boundaries.empty()) {
-        if (const std::string problem = check_loop_boundaries(params.boundaries, frames, strides); !problem.empty())
-            return fail(problem);
+        if (Status ok = check_loop_boundaries(params.boundaries, frames, strides); !ok) return ok.error();
         const std::vector<int>& b = params.boundaries;
         const double mean_stride = static_cast<double>(b.back() - b.front()) / static_cast<double>(b.size() - 1);
         const int slack = params.boundary_slack >= 0 ? params.boundary_slack
@@ -88,21 +87,22 @@ Result<LoopTexture> make_loop_texture(const Skeleton& skeleton, const Texture& c
                 for (int e = b[i + strides] - slack; e <= b[i + strides] + slack; ++e) search.consider(s, e);
     } else {
         if (!(stride_frames >= 1.0) || !std::isfinite(stride_frames))
-            return fail("expected a stride length of at least one frame, got " + std::to_string(stride_frames));
+            return engine_error("expected a stride length of at least one frame, got " + std::to_string(stride_frames));
         const double length = strides * stride_frames;
         const double tolerance = std::clamp(params.period_tolerance, 0.0, 0.5);
         const int shortest = static_cast<int>(std::floor(length * (1.0 - tolerance)));
         const int longest = static_cast<int>(std::ceil(length * (1.0 + tolerance)));
         if (longest + n > frames)
-            return fail("expected a clip of at least " + std::to_string(longest + n) + " frames for a loop of " +
-                        std::to_string(strides) + " strides, got " + std::to_string(frames));
+            return engine_error("expected a clip of at least " + std::to_string(longest + n) +
+                                " frames for a loop of " + std::to_string(strides) + " strides, got " +
+                                std::to_string(frames));
         for (int span = shortest; span <= longest; ++span)
             for (int s = 0; s + span + n <= frames; ++s) search.consider(s, s + span);
     }
     const LoopSpan span = search.best();
     if (!std::isfinite(span.distance))
-        return fail("expected a clip long enough for a loop of " + std::to_string(strides) + " strides plus " +
-                    std::to_string(n) + " frames of overlap (" + std::to_string(frames) + " frames)");
+        return engine_error("expected a clip long enough for a loop of " + std::to_string(strides) + " strides plus " +
+                            std::to_string(n) + " frames of overlap (" + std::to_string(frames) + " frames)");
 
     // Rows 0..n-1: frames e.. (continuing the last row across the wrap) cut over to frames s..
     const int length = span.end - span.start;
@@ -128,8 +128,8 @@ Result<LoopTexture> make_loop_texture(const Skeleton& skeleton, const Texture& c
 
 Result<Motion> make_loop(const Motion& clip, int strides, const LoopParams& params) {
     if (strides < 1 || strides > clip.frame_count())
-        return fail("expected strides in [1, " + std::to_string(clip.frame_count()) + "], got " +
-                    std::to_string(strides));
+        return engine_error("expected strides in [1, " + std::to_string(clip.frame_count()) + "], got " +
+                            std::to_string(strides));
     const Texture texture = make_texture(clip);
     LoopParams resolved = params;
     double stride_frames = 0.0;
@@ -139,7 +139,7 @@ Result<Motion> make_loop(const Motion& clip, int strides, const LoopParams& para
             resolved.boundaries = std::move(found);
         } else {
             const CyclePeriod period = detect_cycle_period(clip);
-            if (!period.found) return fail("expected a walk with a detectable stride period to loop");
+            if (!period.found) return engine_error("expected a walk with a detectable stride period to loop");
             stride_frames = period.frames;
         }
     }

@@ -11,7 +11,7 @@
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/synth/seam.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

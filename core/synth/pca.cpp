@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/synth/patch.h"
-#include "core/synth/tile.h"
+#include "core/synth/join.h"
+#include "core/synth/settings.h"
 
 namespace motex {
 
@@ -23,26 +23,25 @@ constexpr double kNegligibleVariance = 1e-13;
 // Redraws of random coefficients before falling back to scaling the last draw into the bound.
 constexpr int kMaxCoefficientDraws = 256;
 
-Error fail(const std::string& message) { return make_error("", message); }
-
-std::string check_inputs(const std::vector<Texture>& inputs) {
-    if (inputs.empty()) return "expected at least one input clip";
+Status check_inputs(const std::vector<Texture>& inputs) {
+    if (inputs.empty()) return engine_error("expected at least one input clip");
     const Texture& first = inputs.front();
     if (first.column_count() == 0 || first.columns.size() != static_cast<size_t>(first.column_count()))
-        return "expected input 1 to have one column descriptor per texture column";
+        return engine_error("expected input 1 to have one column descriptor per texture column");
     for (size_t i = 0; i < inputs.size(); ++i) {
         const Texture& t = inputs[i];
         const std::string which = "input " + std::to_string(i + 1);
         if (t.column_count() != first.column_count() || t.columns.size() != first.columns.size())
-            return "expected " + which + " to have " + std::to_string(first.column_count()) +
-                   " texture columns, got " + std::to_string(t.column_count());
+            return engine_error("expected " + which + " to have " + std::to_string(first.column_count()) +
+                                " texture columns, got " + std::to_string(t.column_count()));
         for (size_t c = 0; c < t.columns.size(); ++c)
-            if (t.columns[c].joint != first.columns[c].joint || t.columns[c].root_delta != first.columns[c].root_delta ||
+            if (t.columns[c].joint != first.columns[c].joint ||
+                t.columns[c].root_delta != first.columns[c].root_delta ||
                 t.columns[c].is_angle != first.columns[c].is_angle)
-                return "expected " + which + " to have the same texture columns as input 1";
-        if (!t.values.allFinite()) return "expected finite values in " + which;
+                return engine_error("expected " + which + " to have the same texture columns as input 1");
+        if (!t.values.allFinite()) return engine_error("expected finite values in " + which);
     }
-    return {};
+    return Ok{};
 }
 
 // out = `values` linearly interpolated at fractional row `t` (clamped to its rows).
@@ -169,16 +168,16 @@ std::string explained_note(const PcaModel& model) {
     return note;
 }
 
-Status check_settings(const SynthesisSettings& s) {
+Status check_params(const PcaSynthesisParams& s) {
     if (s.frames < 1 || s.frames > kMaxSynthesisFrames)
-        return fail("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
-                    std::to_string(s.frames));
+        return engine_error("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
+                            std::to_string(s.frames));
     if (s.overlap < 0 || s.overlap > kMaxOverlapFrames)
-        return fail("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
-                    std::to_string(s.overlap));
-    if (s.blend < 0) return fail("expected blend >= 0, got " + std::to_string(s.blend));
-    for (double c : s.pca_coefficients)
-        if (!std::isfinite(c)) return fail("expected finite PCA coefficients");
+        return engine_error("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
+                            std::to_string(s.overlap));
+    if (s.blend < 0) return engine_error("expected blend >= 0, got " + std::to_string(s.blend));
+    for (double c : s.coefficients)
+        if (!std::isfinite(c)) return engine_error("expected finite PCA coefficients");
     return Ok{};
 }
 
@@ -191,12 +190,12 @@ int PcaModel::lead_frames(int frames) const {
 
 Result<PcaModel> build_pca_model(const std::vector<Texture>& inputs, const std::vector<std::vector<Stride>>& strides,
                                  const PcaParams& params) {
-    if (const std::string problem = check_inputs(inputs); !problem.empty()) return fail(problem);
+    if (Status ok = check_inputs(inputs); !ok) return ok.error();
     if (params.margin_frames < 0)
-        return fail("expected margin_frames >= 0, got " + std::to_string(params.margin_frames));
+        return engine_error("expected margin_frames >= 0, got " + std::to_string(params.margin_frames));
     if (params.max_components < 0)
-        return fail("expected max_components >= 0, got " + std::to_string(params.max_components));
-    Result<std::vector<PlacedStride>> gathered = number_strides(inputs, strides);
+        return engine_error("expected max_components >= 0, got " + std::to_string(params.max_components));
+    Result<std::vector<PlacedStride>> gathered = strides_in_clip_order(inputs, strides);
     if (!gathered) return gathered.error();
     const std::vector<PlacedStride>& all = *gathered;
 
@@ -215,8 +214,8 @@ Result<PcaModel> build_pca_model(const std::vector<Texture>& inputs, const std::
         std::ceil(static_cast<double>(params.margin_frames) * model.length / static_cast<double>(shortest));
     const double values = static_cast<double>(all.size()) * (lead + model.length) * model.columns;
     if (values > kMaxModelValues)
-        return fail("expected fewer or shorter strides or less margin (the model would hold " +
-                    std::to_string(static_cast<long long>(values)) + " values)");
+        return engine_error("expected fewer or shorter strides or less margin (the model would hold " +
+                            std::to_string(static_cast<long long>(values)) + " values)");
     model.lead = static_cast<int>(lead);
 
     model.strides.resize(static_cast<Eigen::Index>(model.samples()) * model.columns,
@@ -251,13 +250,12 @@ double mahalanobis_distance(const std::vector<double>& coefficients) {
     return std::sqrt(sum);
 }
 
-std::vector<double> random_coefficients(const PcaModel& model, std::mt19937_64& rng) {
+std::vector<double> random_coefficients(const PcaModel& model, Random& random) {
     std::vector<double> c(static_cast<size_t>(model.component_count()));
     if (c.empty()) return c;
-    std::normal_distribution<double> normal(0.0, 1.0);
     const double bound = model.mahalanobis_bound;
     for (int draw = 0; draw < kMaxCoefficientDraws; ++draw) {
-        for (double& v : c) v = normal(rng);
+        for (double& v : c) v = random.normal();
         if (mahalanobis_distance(c) <= bound) return c;
     }
     // Practically unreachable (acceptance is about one half): scale the last draw inside.
@@ -266,42 +264,41 @@ std::vector<double> random_coefficients(const PcaModel& model, std::mt19937_64& 
     return c;
 }
 
-Result<MethodOutput> synthesize_pca(const Skeleton& skeleton, const std::vector<Texture>& inputs,
-                                    const std::vector<std::vector<Stride>>& strides,
-                                    const SynthesisSettings& settings) {
-    if (const std::string problem = check_textures(skeleton, inputs); !problem.empty()) return fail(problem);
-    if (Status ok = check_settings(settings); !ok) return ok.error();
-    PcaParams params;
-    params.margin_frames = settings.overlap;
-    Result<PcaModel> built_model = build_pca_model(inputs, strides, params);
+Result<MethodOutput> synthesize_pca(const MethodInput& input, const PcaSynthesisParams& params, RunControl& control) {
+    const Skeleton& skeleton = input.skeleton;
+    const std::vector<Texture>& inputs = input.textures;
+    if (Status ok = check_textures(skeleton, inputs); !ok) return ok.error();
+    if (Status ok = check_params(params); !ok) return ok.error();
+    PcaParams model_params;
+    model_params.margin_frames = params.overlap;
+    Result<PcaModel> built_model = build_pca_model(inputs, input.strides, model_params);
     if (!built_model) return built_model.error();
     const PcaModel& model = *built_model;
-    if (settings.pca_coefficients.size() > static_cast<size_t>(model.component_count()))
-        return fail("expected at most " + std::to_string(model.component_count()) + " PCA coefficients, got " +
-                    std::to_string(settings.pca_coefficients.size()));
+    if (params.coefficients.size() > static_cast<size_t>(model.component_count()))
+        return engine_error("expected at most " + std::to_string(model.component_count()) + " PCA coefficients, got " +
+                            std::to_string(params.coefficients.size()));
 
     MethodOutput out;
-    out.values.resize(settings.frames, model.columns);
-    out.provenance.resize(settings.frames, model.columns);  // the joiner writes into it
+    out.values.resize(params.frames, model.columns);
+    out.provenance.resize(params.frames, model.columns);  // the joiner writes into it
     SeamParams seam_params;
-    seam_params.blend = settings.blend;
+    seam_params.blend = params.blend;
     SeamJoiner joiner(skeleton, inputs.front().columns, model.weights, seam_params);
 
-    std::mt19937_64 rng(settings.seed);
-    std::uniform_int_distribution<int> pick_duration(0, model.stride_count() - 1);
-    const bool given = !settings.pca_coefficients.empty();
+    Random random(params.seed);
+    const bool given = !params.coefficients.empty();
     std::vector<int> durations;
-    std::vector<double> coefficients = settings.pca_coefficients;
+    std::vector<double> coefficients = params.coefficients;
     Eigen::VectorXd flat;
     TextureMatrix piece;
     double farthest = 0.0;
     int built = 0;
-    while (built < settings.frames) {
-        if (!given) coefficients = random_coefficients(model, rng);
+    while (built < params.frames) {
+        if (!given) coefficients = random_coefficients(model, random);
         farthest = std::max(farthest, mahalanobis_distance(coefficients));
-        const int duration = model.durations[static_cast<size_t>(pick_duration(rng))];
+        const int duration = model.durations[random.index(model.durations.size())];
         durations.push_back(duration);
-        const int before = std::min({settings.overlap, model.lead_frames(duration), built});
+        const int before = std::min({params.overlap, model.lead_frames(duration), built});
         piece.resize(before + duration, model.columns);
         reconstruct_into(model, coefficients, duration, before, flat, piece);
         if (before > 0) {
@@ -311,12 +308,13 @@ Result<MethodOutput> synthesize_pca(const Skeleton& skeleton, const std::vector<
         } else if (built > 0) {
             out.seams.push_back(built);  // overlap 0: a hard cut
         }
-        const int length = std::min(duration, settings.frames - built);
+        const int length = std::min(duration, params.frames - built);
         out.values.middleRows(built, length) = piece.middleRows(before, length);
         built += length;
+        if (!control.step(built, params.frames)) return cancelled_error();
     }
     // Every sample is made: clear what the joiner wrote (it takes b for copied frames).
-    out.provenance.resize(settings.frames, model.columns);
+    out.provenance.resize(params.frames, model.columns);
 
     out.notes.push_back(explained_note(model));
     out.notes.push_back("stride length " + std::to_string(model.length) + " samples, " +

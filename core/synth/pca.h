@@ -1,23 +1,23 @@
 #pragma once
-// Method 5, PCA strides: near-regular synthesis (paper Sec. 5, after Liu, Lin and Hays 2004).
+// pca, PCA strides: near-regular synthesis (paper Sec. 5, after Liu, Lin and Hays 2004).
 // The strides of the input walks are time-normalized to one common length, averaged into the
 // mean stride and decomposed into principal components; a new stride is
 // mean + sum_k c_k sigma_k u_k, re-timed to a real stride's duration (so a short stride is
 // not stretched to the longest one: the paper's foot-sliding problem) and joined to the one
-// before with the per-joint seam of method 3, as tile does.
+// before with the per-joint seam patch uses (core/synth/join.h), as tile does.
 #include <Eigen/Core>
-#include <random>
+#include <cstdint>
 #include <vector>
 
 #include "core/analysis/strides.h"
 #include "core/error.h"
-#include "core/skeleton.h"
-#include "core/synth/method_output.h"
-#include "core/synth/synthesis.h"
-#include "core/synth/texture.h"
+#include "core/random.h"
+#include "core/synth/method.h"
+#include "core/texture.h"
 
 namespace motex {
 
+// The model's parameters (build_pca_model); PcaSynthesisParams below are the method's.
 struct PcaParams {
     // Frames of lead-in wanted before each stride's start (in the stride's own frames), kept
     // in the model so every new stride carries its own approach for the seam join.
@@ -84,21 +84,28 @@ double mahalanobis_distance(const std::vector<double>& coefficients);
 // K coefficients drawn at random inside the data's own bound: independent standard normals,
 // redrawn while their Mahalanobis distance exceeds model.mahalanobis_bound (so no new stride
 // lies farther from the mean than the real ones). Empty for K = 0.
-std::vector<double> random_coefficients(const PcaModel& model, std::mt19937_64& rng);
+std::vector<double> random_coefficients(const PcaModel& model, Random& random);
 
-// PCA synthesis of settings.frames frames. Each new stride uses settings.pca_coefficients
-// (every stride the same; missing components 0) or, when empty, random_coefficients per
-// stride; its duration is drawn uniformly from the real strides' durations. The first stride
-// is placed whole, each next one is sewn on with the per-joint seam (settings.overlap frames,
-// settings.blend cross-faded) over the last rows built and its own lead-in, so the stride
-// grid does not move (the model keeps settings.overlap frames of lead-in). The last stride
-// is cut to the exact length.
+struct PcaSynthesisParams {
+    int frames = 1200;  // output length, 1 .. kMaxSynthesisFrames
+    std::uint64_t seed = 1;
+    int overlap = 20;                  // frames of each join (and of the model's lead-in), 0 .. kMaxOverlapFrames
+    int blend = 4;                     // frames cross-faded around each joint's cut
+    std::vector<double> coefficients;  // per component, in sigma (empty: random per stride)
+};
+
+// PCA synthesis of params.frames frames from input.textures and input.strides. Each new
+// stride uses params.coefficients (every stride the same; missing components 0) or, when
+// empty, random_coefficients per stride; its duration is drawn uniformly from the real
+// strides' durations. The first stride is placed whole, each next one is sewn on with the
+// per-joint seam (params.overlap frames, params.blend cross-faded) over the last rows built
+// and its own lead-in, so the stride grid does not move (the model keeps params.overlap
+// frames of lead-in). The last stride is cut to the exact length.
 // Provenance is -1 everywhere (every sample is made); seams are the join frames. All random
-// choices come from a std::mt19937_64 seeded with settings.seed. Fails when the inputs or
-// strides are invalid (see build_pca_model), frames, overlap or blend are out of range, or
-// more coefficients are given than the model has components.
-Result<MethodOutput> synthesize_pca(const Skeleton& skeleton, const std::vector<Texture>& inputs,
-                                    const std::vector<std::vector<Stride>>& strides,
-                                    const SynthesisSettings& settings);
+// choices come from one motex::Random seeded with params.seed. Steps `control` once per
+// stride made; a cancel returns cancelled_error(). Fails when the inputs or strides are
+// invalid (see build_pca_model), frames, overlap or blend are out of range, or more
+// coefficients are given than the model has components.
+Result<MethodOutput> synthesize_pca(const MethodInput& input, const PcaSynthesisParams& params, RunControl& control);
 
 }  // namespace motex

@@ -60,10 +60,4 @@ Eigen::MatrixXd keep_top_k(const Eigen::MatrixXd& weights, int k);
 // neighbourhood, or a parameter is out of range. Deterministic for a given seed.
 Result<MethodOutput> synthesize_pixel(const std::vector<Texture>& inputs, const PixelParams& params);
 
-// Novelty (DESIGN.md "Analysis"): the longest run of output frames over which every sample
-// advances by one frame in the same clip from the previous output frame's sample of its own
-// column (each column replaying its own stretch; a replay of one input place is the special
-// case where all columns share it). Made samples (-1) break runs. Empty provenance gives 0.
-int longest_replay_run(const Provenance& provenance);
-
 }  // namespace motex

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/skeleton.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

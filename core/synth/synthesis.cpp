@@ -29,17 +29,16 @@ private:
     std::chrono::steady_clock::time_point m_last = std::chrono::steady_clock::now();
 };
 
-Error synthesis_error(const std::string& message) { return Error{"", 0, 0, message}; }
-
-bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
+// The share of the run's progress each stage covers: the method does nearly all the work.
+constexpr double kAnalysisEnd = 0.05, kMethodEnd = 0.9, kDecodeEnd = 0.95;
 
 // Clips must be searchable together and long enough to hold one neighbourhood or overlap.
-std::string check_clips(const std::vector<Motion>& clips) {
-    if (clips.empty()) return "expected at least one clip";
+Status check_clips(const std::vector<Motion>& clips) {
+    if (clips.empty()) return engine_error("expected at least one clip");
     std::vector<const Motion*> pointers;
     for (const Motion& clip : clips) {
-        if (clip.frame_count() < 2) return "expected clips of at least 2 frames";
-        if (clip.skeleton.joint_count() == 0) return "expected clips with joints";
+        if (clip.frame_count() < 2) return engine_error("expected clips of at least 2 frames");
+        if (clip.skeleton.joint_count() == 0) return engine_error("expected clips with joints");
         pointers.push_back(&clip);
     }
     return check_same_skeleton(pointers);
@@ -52,17 +51,47 @@ Result<std::vector<std::vector<Stride>>> strides_for(const std::vector<Motion>& 
     return clip_strides(clips, settings.boundaries);
 }
 
-Result<MethodOutput> run_method(const std::vector<Motion>& clips, const std::vector<Texture>& textures,
-                                const std::vector<std::vector<Stride>>& strides, const SynthesisSettings& settings) {
-    const Skeleton& skeleton = clips.front().skeleton;
+PatchParams patch_params(const SynthesisSettings& settings) {
+    PatchParams params;
+    params.frames = settings.frames;
+    params.seed = settings.seed;
+    params.overlap = settings.overlap;
+    params.patch_frames = settings.patch_frames;
+    params.min_jump = settings.min_jump;
+    params.blend = settings.blend;
+    params.epsilon = settings.epsilon;
+    return params;
+}
+
+TileParams tile_params(const SynthesisSettings& settings) {
+    TileParams params;
+    params.frames = settings.frames;
+    params.seed = settings.seed;
+    params.overlap = settings.overlap;
+    params.blend = settings.blend;
+    params.stride_order = settings.stride_order;
+    return params;
+}
+
+PcaSynthesisParams pca_params(const SynthesisSettings& settings) {
+    PcaSynthesisParams params;
+    params.frames = settings.frames;
+    params.seed = settings.seed;
+    params.overlap = settings.overlap;
+    params.blend = settings.blend;
+    params.coefficients = settings.pca_coefficients;
+    return params;
+}
+
+Result<MethodOutput> run_method(const MethodInput& input, const SynthesisSettings& settings, RunControl& control) {
     switch (settings.method) {
-        case Method::Pixel: return synthesize_pixel(textures, pixel_params(settings));
-        case Method::Patch: return synthesize_patch(skeleton, textures, settings);
-        case Method::Tile: return synthesize_tile(skeleton, textures, strides, settings);
-        case Method::Pca: return synthesize_pca(skeleton, textures, strides, settings);
-        case Method::Joint: return synthesize_joint(textures, skeleton, joint_params(settings));
+        case Method::Pixel: return synthesize_pixel(input.textures, pixel_params(settings));
+        case Method::Patch: return synthesize_patch(input, patch_params(settings), control);
+        case Method::Tile: return synthesize_tile(input, tile_params(settings), control);
+        case Method::Pca: return synthesize_pca(input, pca_params(settings), control);
+        case Method::Joint: return synthesize_joint(input.textures, input.skeleton, joint_params(settings));
     }
-    return synthesis_error("expected a method");
+    return engine_error("expected a method");
 }
 
 Texture output_texture(const Texture& first_input, TextureMatrix values) {
@@ -102,30 +131,37 @@ bool parse_weighting(const std::string& name, Weighting& out) {
 }
 
 Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
-                                   const std::atomic<bool>* cancel) {
-    if (const std::string problem = check_clips(clips); !problem.empty()) return synthesis_error(problem);
+                                   RunControl* control) {
+    RunControl own_control;
+    RunControl& run = control ? *control : own_control;
+    if (Status ok = check_clips(clips); !ok) return ok.error();
     SynthesisResult result;
     StageClock clock(result.timings_ms);
 
+    run.enter_stage(0.0, kAnalysisEnd);
     Result<std::vector<std::vector<Stride>>> strides = strides_for(clips, settings);
     if (!strides) return strides.error();
     std::vector<Texture> textures;
     textures.reserve(clips.size());
     for (const Motion& clip : clips) textures.push_back(make_texture(clip));
     clock.lap("analysis_ms");
-    if (cancelled(cancel)) return synthesis_error("cancelled");
+    if (!run.step(1, 1)) return cancelled_error();
 
-    Result<MethodOutput> output = run_method(clips, textures, *strides, settings);
+    run.enter_stage(kAnalysisEnd, kMethodEnd);
+    Result<MethodOutput> output = run_method(MethodInput{clips.front().skeleton, textures, *strides}, settings, run);
     if (!output) return output.error();
     clock.lap("method_ms");
-    if (cancelled(cancel)) return synthesis_error("cancelled");
+    if (!run.step(1, 1)) return cancelled_error();
 
+    run.enter_stage(kMethodEnd, settings.cleanup ? kDecodeEnd : 1.0);
     result.motion = make_motion(output_texture(textures.front(), output->values), clips.front());
     result.output = std::move(*output);
     clock.lap("decode_ms");
+    if (!run.step(1, 1)) return cancelled_error();
 
     if (settings.cleanup) {
-        Result<CleanupReport> report = cleanup_feet(result.motion);
+        run.enter_stage(kDecodeEnd, 1.0);
+        Result<CleanupReport> report = cleanup_feet(result.motion, {}, &run);
         if (!report) return report.error();
         result.cleanup = std::move(*report);
         clock.lap("cleanup_ms");

@@ -1,7 +1,6 @@
 #pragma once
 // The synthesis facade: one settings struct for all five methods (DESIGN.md "Methods"), so
 // the app can rebuild and re-run it on every change and the CLI can fill it from flags.
-#include <atomic>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "core/motion.h"
 #include "core/synth/cleanup.h"
 #include "core/synth/method_output.h"
+#include "core/synth/run_control.h"
 #include "core/synth/settings.h"
 
 namespace motex {
@@ -26,9 +26,12 @@ struct SynthesisResult {
 // Runs the chosen method on one or several clips of one skeleton, then (settings.cleanup)
 // the foot cleanup. The output starts where the first clip starts, facing its way. Fails
 // (never throws) when the clips differ in skeleton, are too short for the parameters, or
-// have no strides where the method needs them. `cancel`, when given and set, stops the run early (the app's live
-// preview cancels an outdated run); a cancelled run returns an error "cancelled".
+// have no strides where the method needs them. `control`, when given, is the caller's hold
+// on the run from another thread: its progress goes from 0 to 1 through the stages
+// (analysis, method, decode, cleanup; the method the largest share), and a cancel stops the
+// run within one output frame, piece or stride (the app's live preview cancels an outdated
+// run); a cancelled run returns cancelled_error() (is_cancelled).
 Result<SynthesisResult> synthesize(const std::vector<Motion>& clips, const SynthesisSettings& settings,
-                                   const std::atomic<bool>* cancel = nullptr);
+                                   RunControl* control = nullptr);
 
 }  // namespace motex

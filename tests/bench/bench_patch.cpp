@@ -1,4 +1,4 @@
-// Times the overlap search of patch synthesis (core/synth/patch.h) over all subject-07 walks
+// Times the overlap search of patch synthesis (core/synth/join.h) over all subject-07 walks
 // (cmu-amc/mocapPlayer/07_*-walk.amc, about 3500 frames at 120 fps) and over the same set
 // repeated 2x, 4x, 8x, to show how it grows with input size. Budget: <= 20 ms per search at 1x.
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/io/motion_file.h"
+#include "core/synth/join.h"
 #include "core/synth/patch.h"
 
 using namespace motex;
@@ -34,7 +35,7 @@ int main() {
         }
         walks.push_back(make_texture(*m));
     }
-    const int overlap = SynthesisSettings{}.overlap;
+    const int overlap = PatchParams{}.overlap;
     std::printf("overlap search, n = %d frames, %d columns\n", overlap, walks.front().column_count());
     std::printf("%6s %8s %12s %12s %10s\n", "size", "frames", "build ms", "search ms", "ratio");
     double base = 0.0;

@@ -1,0 +1,19 @@
+#pragma once
+// Where each output sample came from (DESIGN.md "Data model"): what synthesis writes and
+// analysis (novelty) and the plots (the provenance picture) read.
+#include <Eigen/Core>
+
+namespace motex {
+
+// Clip index and frame of the input, per output frame and texture column (-1 where a value
+// was made, not copied, e.g. blended or PCA strides).
+struct Provenance {
+    Eigen::MatrixXi clip;   // frames x columns
+    Eigen::MatrixXi frame;  // frames x columns
+    void resize(int frames, int columns) {
+        clip.setConstant(frames, columns, -1);
+        frame.setConstant(frames, columns, -1);
+    }
+};
+
+}  // namespace motex

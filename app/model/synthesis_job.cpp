@@ -11,7 +11,7 @@ SynthesisJob::~SynthesisJob() {
         std::lock_guard lock(m_mutex);
         m_stop = true;
         m_pending.reset();
-        if (m_cancel_running) m_cancel_running->store(true);
+        if (m_running_control) m_running_control->cancel();
     }
     m_changed.notify_all();
     m_worker.join();
@@ -22,7 +22,7 @@ unsigned long long SynthesisJob::submit(SynthesisRequest request) {
     m_pending = std::move(request);
     m_pending_id = ++m_last_id;
     m_done.reset();
-    if (m_cancel_running) m_cancel_running->store(true);
+    if (m_running_control) m_running_control->cancel();
     m_changed.notify_all();
     return m_pending_id;
 }
@@ -50,6 +50,11 @@ bool SynthesisJob::busy() const {
     return m_pending.has_value() || m_running_id != 0;
 }
 
+double SynthesisJob::progress() const {
+    std::lock_guard lock(m_mutex);
+    return m_running_control ? m_running_control->progress() : 0.0;
+}
+
 void SynthesisJob::run() {
     std::unique_lock lock(m_mutex);
     for (;;) {
@@ -58,22 +63,22 @@ void SynthesisJob::run() {
         SynthesisRequest request = std::move(*m_pending);
         m_pending.reset();
         m_running_id = m_pending_id;
-        auto cancel = std::make_shared<std::atomic<bool>>(false);
-        m_cancel_running = cancel;
+        auto control = std::make_shared<RunControl>();
+        m_running_control = control;
         lock.unlock();
 
         std::vector<Motion> clips;
         clips.reserve(request.clips.size());
         for (const std::shared_ptr<const Motion>& clip : request.clips) clips.push_back(*clip);
         const auto start = std::chrono::steady_clock::now();
-        Result<SynthesisResult> result = synthesize(clips, request.settings, cancel.get());
+        Result<SynthesisResult> result = synthesize(clips, request.settings, control.get());
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
         lock.lock();
         // A newer request supersedes this one: its result is never shown.
-        if (m_running_id == m_last_id && !cancel->load()) m_done = SynthesisOutcome{m_running_id, std::move(result), seconds};
+        if (m_running_id == m_last_id && !control->cancelled()) m_done = SynthesisOutcome{m_running_id, std::move(result), seconds};
         m_running_id = 0;
-        m_cancel_running.reset();
+        m_running_control.reset();
         m_changed.notify_all();
     }
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Live preview: synthesis runs on a worker thread so the UI never waits for it. Each request
-// replaces the one waiting and cancels the one running (core's synthesize() takes a cancel
-// flag); only the newest request's result is ever handed back.
-#include <atomic>
+// replaces the one waiting and cancels the one running (through core's RunControl, which
+// also reports the running request's progress); only the newest request's result is ever
+// handed back.
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -41,6 +41,8 @@ public:
     SynthesisOutcome wait();
     // True while a request is queued or running.
     bool busy() const;
+    // How far the running request has come, 0 .. 1 (0 when idle).
+    double progress() const;
 
 private:
     void run();
@@ -52,7 +54,7 @@ private:
     unsigned long long m_running_id = 0;  // 0 when idle
     unsigned long long m_last_id = 0;
     unsigned long long m_taken_id = 0;    // the newest outcome handed out
-    std::shared_ptr<std::atomic<bool>> m_cancel_running;
+    std::shared_ptr<RunControl> m_running_control;  // of the running request; null when idle
     std::optional<SynthesisOutcome> m_done;
     bool m_stop = false;
     std::thread m_worker;  // last: starts after every member above exists

@@ -14,6 +14,12 @@ struct Provenance {
         clip.setConstant(frames, columns, -1);
         frame.setConstant(frames, columns, -1);
     }
+    // Sizes without filling, for a method that writes every sample itself: a long output's
+    // pages are then touched only as it grows, so a cancelled run has less to give back.
+    void allocate(int frames, int columns) {
+        clip.resize(frames, columns);
+        frame.resize(frames, columns);
+    }
 };
 
 }  // namespace motex

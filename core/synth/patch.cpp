@@ -85,7 +85,7 @@ Result<MethodOutput> synthesize_patch(const MethodInput& input, const PatchParam
     MethodOutput out;
     const int columns = inputs.front().column_count();
     out.values.resize(params.frames, columns);
-    out.provenance.resize(params.frames, columns);
+    out.provenance.allocate(params.frames, columns);  // every row is copied or joined
     copy_input_rows(out, 0, inputs[static_cast<size_t>(start.clip)], start.clip, start.start, first_block);
     out.notes.push_back("start: clip " + std::to_string(start.clip) + " frame " + std::to_string(start.start));
 

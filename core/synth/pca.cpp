@@ -280,7 +280,7 @@ Result<MethodOutput> synthesize_pca(const MethodInput& input, const PcaSynthesis
 
     MethodOutput out;
     out.values.resize(params.frames, model.columns);
-    out.provenance.resize(params.frames, model.columns);  // the joiner writes into it
+    out.provenance.allocate(params.frames, model.columns);  // the joiner writes into it; cleared at the end
     SeamParams seam_params;
     seam_params.blend = params.blend;
     SeamJoiner joiner(skeleton, inputs.front().columns, model.weights, seam_params);

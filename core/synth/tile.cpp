@@ -58,7 +58,7 @@ Result<MethodOutput> synthesize_tile(const MethodInput& input, const TileParams&
     MethodOutput out;
     const int columns = inputs.front().column_count();
     out.values.resize(params.frames, columns);
-    out.provenance.resize(params.frames, columns);
+    out.provenance.allocate(params.frames, columns);  // every row is copied or joined
     const Eigen::RowVectorXd weights = texture_column_weights(inputs);
     SeamParams seam_params;
     seam_params.blend = params.blend;

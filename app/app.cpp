@@ -87,10 +87,21 @@ void App::update(double seconds) {
     if (std::optional<SynthesisOutcome> outcome = m_job.take_result()) adopt_synthesis(std::move(*outcome));
     const bool stale = m_editor.revision() != m_requested_revision || m_editor.current_motion().get() != m_requested_clip;
     if (m_live_allowed && m_synthesis_status.live && m_document && stale) (void)request_synthesis();
-    m_synthesis_status.running = m_job.busy();
+    update_synthesis_progress();
     m_plots.update(m_editor, !m_live_allowed);  // headless runs wait: their pictures must be complete
     m_playback.update(seconds);
     if (m_document) m_viewport.follow(*m_document, m_playback.frame());
+}
+
+void App::update_synthesis_progress() {
+    if (m_synthesis_status.cancel_requested) {
+        m_job.cancel();
+        m_synthesis_status.cancel_requested = false;
+        m_synthesis_status.message = "synthesis cancelled";
+    }
+    m_synthesis_status.running = m_job.busy();
+    m_synthesis_status.progress = m_job.progress();
+    m_synthesis_status.running_seconds = m_job.running_seconds();
 }
 
 Status App::request_synthesis() {

@@ -134,6 +134,7 @@ private:
         return m_error_popup.is_pending() || m_recovery.is_pending() || m_browser.is_open() || m_export.is_open();
     }
     Status request_synthesis();
+    void update_synthesis_progress();  // the panel's progress line and its Cancel button
     // Takes a finished preview run, if any: the new walk or the engine's refusal.
     void adopt_synthesis(SynthesisOutcome outcome);
     // Playback spans the longer of the clip and the preview.

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "core/analysis/correlation.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex::app {
 

@@ -31,6 +31,24 @@ void SynthesisPanel::int_parameter(Editor& editor, SynthesisStatus& status, cons
     if (changed && edited != value) set(editor, status, name, std::to_string(edited), m_drag_id);
 }
 
+// A run longer than a glance shows how far it has come and can be stopped; a short one (the
+// live preview of most edits) only says it is running, so the panel does not flicker.
+void SynthesisPanel::progress_line(SynthesisStatus& status) {
+    constexpr double kProgressAfterSeconds = 0.3;
+    if (status.running_seconds < kProgressAfterSeconds) {
+        ImGui::SameLine();
+        ImGui::TextUnformatted("running...");
+        return;
+    }
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float cancel_width = ImGui::CalcTextSize("Cancel").x + 2.0f * style.FramePadding.x;
+    const float bar_width = std::max(1.0f, ImGui::GetContentRegionAvail().x - cancel_width - style.ItemSpacing.x);
+    const std::string label = std::to_string(static_cast<int>(status.progress * 100.0)) + "%";
+    ImGui::ProgressBar(static_cast<float>(status.progress), ImVec2(bar_width, 0.0f), label.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) status.cancel_requested = true;
+}
+
 bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_width) {
     constexpr float kRoomyWidth = 900.0f;
     bool run_now = false;
@@ -80,10 +98,7 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
     ImGui::Checkbox("live preview", &status.live);
     ImGui::SameLine();
     if (ImGui::Button("Synthesize")) run_now = true;
-    if (status.running) {
-        ImGui::SameLine();
-        ImGui::TextUnformatted("running...");
-    }
+    if (status.running) progress_line(status);
     if (!status.message.empty()) ImGui::TextWrapped("%s", status.message.c_str());
     ImGui::PopItemWidth();
     ImGui::End();

@@ -11,6 +11,9 @@ struct SynthesisStatus {
     bool running = false;
     bool live = true;          // re-synthesize on every change
     std::string message;       // "1200 frames in 31 ms" or the engine's error
+    double progress = 0.0;          // of the running request, 0 .. 1
+    double running_seconds = 0.0;   // how long it has been running
+    bool cancel_requested = false;  // set by the panel's Cancel button, cleared by the app
 };
 
 class SynthesisPanel {
@@ -20,6 +23,7 @@ public:
     bool gui(Editor& editor, SynthesisStatus& status, float window_width);
 
 private:
+    void progress_line(SynthesisStatus& status);
     // A slider over the practical range [lo, hi] of parameter `name`, kept inside the table's
     // range (core/synth/settings.h) so it never offers a value the engine refuses.
     void int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int lo, int hi);

@@ -8,7 +8,7 @@
 #include "core/analysis/correlation.h"
 #include "core/io/motion_file.h"
 #include "core/plot/colormap.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 #include "support.h"
 
 using namespace motex;

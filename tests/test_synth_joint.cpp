@@ -6,12 +6,13 @@
 #include <optional>
 #include <thread>
 
+#include "core/analysis/novelty.h"
 #include "core/fk.h"
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"
 #include "core/synth/pixel.h"
 #include "core/synth/settings.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 #include "support.h"
 
 using namespace motex;

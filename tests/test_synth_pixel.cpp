@@ -6,10 +6,11 @@
 #include <optional>
 #include <thread>
 
+#include "core/analysis/novelty.h"
 #include "core/io/motion_file.h"
 #include "core/synth/pixel.h"
 #include "core/synth/settings.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 #include "support.h"
 
 using namespace motex;

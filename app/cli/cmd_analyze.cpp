@@ -13,7 +13,7 @@
 #include "core/analysis/metrics_json.h"
 #include "core/analysis/strides.h"
 #include "core/fk.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex::cli {
 

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "app/cli/commands.h"
+#include "app/cli/progress.h"
 #include "app/cli/parameter_flags.h"
 #include "app/cli/quality.h"
 #include "core/io/atomic_file.h"
@@ -141,7 +142,10 @@ Status synthesize_clip(const BatchOptions& options, const std::string& file, con
     if (options.seconds > 0.0) settings.frames = static_cast<int>(std::lround(options.seconds * clip->fps));
     if (Status valid = validate(settings); !valid) return make_error(file, valid.error().message);
     const std::vector<Motion> clips = {std::move(*clip)};
-    Result<SynthesisResult> result = synthesize(clips, settings);
+    // One clip at a time shows that clip's progress; several at once show the clips done.
+    Result<SynthesisResult> result = options.jobs == 1
+                                         ? synthesize_with_progress(clips, settings, fs::path(file).filename().string())
+                                         : synthesize(clips, settings);
     if (!result) return make_error(file, result.error().message);
     if (Status saved = save_motion(result->motion, output); !saved) return saved;
     row.output = output;
@@ -214,13 +218,18 @@ std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<
     std::mutex mutex;
     std::size_t next_to_print = 0;
     std::atomic<std::size_t> next_to_take{0};
+    ProgressLine clips_done;
+    std::size_t finished = 0;
     const auto work = [&]() {
         for (std::size_t i = next_to_take++; i < clips.size(); i = next_to_take++) {
             ClipRow row = process_clip(options, clips[i], outputs[i]);
             const std::lock_guard<std::mutex> lock(mutex);
             rows[i] = std::move(row);
+            ++finished;
+            clips_done.clear();
             for (; next_to_print < rows.size() && rows[next_to_print]; ++next_to_print) print_row(*rows[next_to_print]);
             std::fflush(stdout);
+            if (options.jobs > 1) clips_done.show(fmt::format("  batch: {} of {} clips done", finished, clips.size()));
         }
     };
     const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(clips.size(), 1)));

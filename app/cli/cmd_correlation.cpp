@@ -8,7 +8,7 @@
 #include "core/io/atomic_file.h"
 #include "core/io/png.h"
 #include "core/plot/pictures.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex::cli {
 

@@ -6,7 +6,7 @@
 #include "app/cli/commands.h"
 #include "core/io/png.h"
 #include "core/plot/pictures.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex::cli {
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/progress.h"
 #include "app/cli/parameter_flags.h"
 #include "app/cli/quality.h"
 #include "core/analysis/metrics_json.h"
@@ -79,7 +80,7 @@ int run_synth(const SynthOptions& options) {
         for (const std::string& warning : (*clips)[c].warnings)
             fmt::print("{}: warning: {}\n", options.clips.files[c], warning);
     const auto loaded = std::chrono::steady_clock::now();
-    Result<SynthesisResult> result = synthesize(*clips, *settings);
+    Result<SynthesisResult> result = synthesize_with_progress(*clips, *settings, "synthesizing");
     if (!result) {
         std::fprintf(stderr, "motex-cli synth: error: %s\n", result.error().to_string().c_str());
         return kExitBadInput;

@@ -4,9 +4,9 @@
 #include <filesystem>
 
 #include "app/model/commands.h"
+#include "core/analysis/strides.h"
 #include "core/io/motion_file.h"
 #include "core/root_motion.h"
-#include "core/synth/tile.h"
 
 namespace motex::app {
 

@@ -8,7 +8,7 @@
 
 #include "core/eigen.h"
 #include "core/random.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

@@ -19,7 +19,7 @@
 #include "core/skeleton.h"
 #include "core/synth/method.h"
 #include "core/synth/settings.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

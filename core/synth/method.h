@@ -10,7 +10,7 @@
 #include "core/skeleton.h"
 #include "core/synth/method_output.h"
 #include "core/synth/run_control.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 

@@ -20,7 +20,7 @@
 #include "core/error.h"
 #include "core/synth/method.h"
 #include "core/synth/settings.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 namespace motex {
 
@@ -53,11 +53,5 @@ Eigen::MatrixXd keep_top_k(const Eigen::MatrixXd& weights, int k);
 // parameter is out of range, or `control` cancels (cancelled_error()). Deterministic for a
 // given seed.
 Result<MethodOutput> synthesize_pixel(const MethodInput& input, const PixelParams& params, RunControl& control);
-
-// Novelty (DESIGN.md "Analysis"): the longest run of output frames over which every sample
-// advances by one frame in the same clip from the previous output frame's sample of its own
-// column (each column replaying its own stretch; a replay of one input place is the special
-// case where all columns share it). Made samples (-1) break runs. Empty provenance gives 0.
-int longest_replay_run(const Provenance& provenance);
 
 }  // namespace motex

@@ -15,7 +15,7 @@
 #include "core/io/motion_file.h"
 #include "core/plot/colormap.h"
 #include "core/plot/pictures.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 using namespace motex;
 using namespace motex::test;

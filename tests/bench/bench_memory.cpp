@@ -14,7 +14,7 @@
 
 #include "core/io/motion_file.h"
 #include "core/resample.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 using namespace motex;
 

@@ -16,7 +16,7 @@
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"
 #include "core/synth/pixel.h"
-#include "core/synth/texture.h"
+#include "core/texture.h"
 
 using namespace motex;
 

@@ -9,12 +9,13 @@
 // then every channel of the other joints in frame-image order. Rotation
 // columns are in degrees, continuous, and shifted by whole turns so each column's mean lies
 // in [-180, 180): the same pose reads the same in every clip of one skeleton.
+#include "core/eigen.h"
 #include <string>
 #include <vector>
 
-#include "core/eigen.h"
 #include "core/error.h"
 #include "core/motion.h"
+#include "core/provenance.h"
 #include "core/root_motion.h"
 
 namespace motex {
@@ -23,10 +24,10 @@ namespace motex {
 using TextureMatrix = Eigen::MatrixXd;
 
 struct TextureColumn {
-    int joint = 0;              // joint of the skeleton (the root-motion joint for root deltas)
-    int root_delta = -1;        // RootDeltaColumn for root columns, -1 otherwise
-    int motion_column = -1;     // the frame-image column it came from, -1 for root deltas
-    bool is_angle = false;      // degrees (rotations, tilt); distances wrap nowhere: values are unwrapped
+    int joint = 0;           // joint of the skeleton (the root-motion joint for root deltas)
+    int root_delta = -1;     // RootDeltaColumn for root columns, -1 otherwise
+    int motion_column = -1;  // the frame-image column it came from, -1 for root deltas
+    bool is_angle = false;   // degrees (rotations, tilt); distances wrap nowhere: values are unwrapped
 };
 
 struct Texture {
@@ -55,20 +56,17 @@ Texture make_texture(const Motion& motion);
 // start position and heading. make_motion(make_texture(m), m) reproduces m's poses.
 Motion make_motion(const Texture& texture, const Motion& skeleton_of);
 
-// Empty when every motion has the same skeleton (joint names, parents and channels),
-// frame rate and root-motion joint, so their textures can be searched together; otherwise
-// says what differs.
-std::string check_same_skeleton(const std::vector<const Motion*>& motions);
+// Ok when every motion has the same skeleton (joint names, parents and channels), frame
+// rate and root-motion joint, so their textures can be searched together; otherwise says
+// what differs.
+Status check_same_skeleton(const std::vector<const Motion*>& motions);
 
-// Where each output sample came from: clip index and frame of the input, per output frame
-// and texture column (-1 where a value was made, not copied, e.g. blended or PCA strides).
-struct Provenance {
-    Eigen::MatrixXi clip;   // frames x columns
-    Eigen::MatrixXi frame;  // frames x columns
-    void resize(int frames, int columns) {
-        clip.setConstant(frames, columns, -1);
-        frame.setConstant(frames, columns, -1);
-    }
-};
+// Per-column factor that makes distances compare across units: rotation columns share one
+// scale (1 / the RMS of their standard deviations over all inputs, so a still joint's noise
+// does not count as much as a swinging leg), every other column (speeds, yaw rate, height,
+// positions) is divided by its own standard deviation. Constant non-angle columns get 0.
+// All inputs must have the same column count (check_textures, core/synth/join.h). What the
+// synthesis joins search in and what coverage (core/analysis/metrics.h) measures in.
+Eigen::RowVectorXd texture_column_weights(const std::vector<Texture>& inputs);
 
 }  // namespace motex

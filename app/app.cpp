@@ -85,7 +85,8 @@ void App::update(double seconds) {
     sync_document(false);
     m_viewport.handle_input(io, document(), m_playback.frame());
     if (std::optional<SynthesisOutcome> outcome = m_job.take_result()) adopt_synthesis(std::move(*outcome));
-    const bool stale = m_editor.revision() != m_requested_revision || m_editor.current_motion().get() != m_requested_clip;
+    const bool stale =
+        m_editor.revision() != m_requested_revision || m_editor.current_motion().get() != m_requested_clip;
     if (m_live_allowed && m_synthesis_status.live && m_document && stale) (void)request_synthesis();
     update_synthesis_progress();
     m_plots.update(m_editor, !m_live_allowed);  // headless runs wait: their pictures must be complete
@@ -178,8 +179,8 @@ void App::display(const Layout& layout) {
 
 Status App::set_view(const std::string& name, bool shown) {
     OverlayOptions& options = m_viewport.overlay_options();
-    bool* toggle = name == "trails" ? &options.trails
-                   : name == "contacts" ? &options.contacts
+    bool* toggle = name == "trails"         ? &options.trails
+                   : name == "contacts"     ? &options.contacts
                    : name == "stride-marks" ? &options.stride_marks
                                             : nullptr;
     if (toggle == nullptr) return make_error("", "expected trails, contacts or stride-marks, got \"" + name + "\"");
@@ -196,16 +197,19 @@ void App::gui(const Layout& layout) {
         return;
     }
     if (m_show_plots)
-        if (std::optional<int> seek = m_plots.gui(layout, m_editor, preview(), m_playback.frame())) m_playback.seek(*seek);
+        if (std::optional<int> seek = m_plots.gui(layout, m_editor, preview(), m_playback.frame()))
+            m_playback.seek(*seek);
     m_viewport.gui(without_right_strip(layout, m_show_plots ? m_plots.width(layout) : 0.0f));
     m_timeline.gui(layout, m_playback, m_editor, document(), m_note);
     if (m_timeline.history_requested()) m_history.toggle();
     m_history.gui(m_editor);
-    if (m_show_synthesis && m_synthesis_panel.gui(m_editor, m_synthesis_status, layout.width)) (void)request_synthesis();
+    if (m_show_synthesis && m_synthesis_panel.gui(m_editor, m_synthesis_status, layout.width))
+        (void)request_synthesis();
     files_gui();
     // The modals come last: ImGui 1.86 asserts when a plain window begins after a modal in
     // the frame the modal opens (ocornut/imgui#4920).
-    if (Status recovered = m_recovery.gui(m_editor); !recovered) report_error("Could not recover the autosave", recovered.error());
+    if (Status recovered = m_recovery.gui(m_editor); !recovered)
+        report_error("Could not recover the autosave", recovered.error());
     m_error_popup.gui();
 }
 

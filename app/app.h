@@ -168,8 +168,8 @@ private:
     const Motion* m_requested_clip = nullptr;
     bool m_live_allowed = false;
     PlotsWindow m_plots;
-    bool m_show_plots = true;                    // View > Plots
-    std::optional<PanelId> m_solo;               // --panel: the one panel drawn
+    bool m_show_plots = true;                     // View > Plots
+    std::optional<PanelId> m_solo;                // --panel: the one panel drawn
     unsigned long long m_preview_generation = 0;  // counts adopted previews (the plots' cache key)
     MenuBar m_menu;
     FileBrowser m_browser;

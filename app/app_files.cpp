@@ -111,8 +111,9 @@ DropOutcome App::open_dropped(const std::vector<std::string>& paths) {
     DropOutcome outcome = open_first_openable(paths, try_open);
     if (!outcome.opened.empty()) note_opened(outcome.opened);
     if (!outcome.failures.empty()) {
-        m_error_popup.show(outcome.opened.empty() ? "Could not open the dropped files" : "Some dropped files were not opened",
-                           describe_drop(outcome));
+        m_error_popup.show(
+            outcome.opened.empty() ? "Could not open the dropped files" : "Some dropped files were not opened",
+            describe_drop(outcome));
     } else if (!outcome.ignored.empty()) {
         m_file_note += "; one file at a time: " + std::to_string(outcome.ignored.size()) + " left out";
     }
@@ -143,8 +144,8 @@ void App::save_project_from_ui(bool ask_for_path) {
     if (clip == nullptr) return;
     if (ask_for_path || m_editor.project_path().empty()) {
         m_browsing_to_save = true;
-        const std::string proposed = m_editor.project_path().empty() ? stem_of(clip->path) + ".motex.json"
-                                                                     : file_name(m_editor.project_path());
+        const std::string proposed =
+            m_editor.project_path().empty() ? stem_of(clip->path) + ".motex.json" : file_name(m_editor.project_path());
         browse(FileBrowser::Mode::Save, "Save project", {{"Projects (.json)", {".json"}}}, proposed);
         return;
     }
@@ -157,7 +158,8 @@ void App::save_project_from_ui(bool ask_for_path) {
 
 void App::run_menu_choice(const MenuChoice& choice) {
     switch (choice.action) {
-        case MenuAction::None: break;
+        case MenuAction::None:
+            break;
         case MenuAction::Open:
             m_browsing_to_save = false;
             browse(FileBrowser::Mode::Open, "Open", open_filters());
@@ -166,9 +168,15 @@ void App::run_menu_choice(const MenuChoice& choice) {
             m_browsing_to_save = false;
             browse(FileBrowser::Mode::Open, "Open project", {{"Projects (.json)", {".json"}}});
             break;
-        case MenuAction::SaveProject: save_project_from_ui(false); break;
-        case MenuAction::SaveProjectAs: save_project_from_ui(true); break;
-        case MenuAction::OpenRecent: (void)open_recent(choice.recent_path); break;
+        case MenuAction::SaveProject:
+            save_project_from_ui(false);
+            break;
+        case MenuAction::SaveProjectAs:
+            save_project_from_ui(true);
+            break;
+        case MenuAction::OpenRecent:
+            (void)open_recent(choice.recent_path);
+            break;
         case MenuAction::Export: {
             const ClipState* clip = m_editor.state().current_clip();
             if (clip == nullptr) break;
@@ -176,14 +184,18 @@ void App::run_menu_choice(const MenuChoice& choice) {
             m_export.open(folder, stem_of(clip->path) + (m_preview ? "_synth" : ""), m_preview != nullptr);
             break;
         }
-        case MenuAction::Quit: m_quit = true; break;
+        case MenuAction::Quit:
+            m_quit = true;
+            break;
     }
 }
 
 std::vector<ViewToggle> App::view_toggles() {
     OverlayOptions& overlays = m_viewport.overlay_options();
-    return {{"Synthesis", nullptr, &m_show_synthesis},     {"Plots", nullptr, &m_show_plots},
-            {"Bone trails", nullptr, &overlays.trails},     {"Foot contacts", nullptr, &overlays.contacts},
+    return {{"Synthesis", nullptr, &m_show_synthesis},
+            {"Plots", nullptr, &m_show_plots},
+            {"Bone trails", nullptr, &overlays.trails},
+            {"Foot contacts", nullptr, &overlays.contacts},
             {"Stride marks", nullptr, &overlays.stride_marks}};
 }
 
@@ -203,13 +215,16 @@ void App::files_gui() {
     }
     if (chosen) {
         if (m_browsing_to_save) {
-            if (Status saved = m_editor.save_project(*chosen); !saved) report_error("Could not save the project", saved.error());
-            else m_file_note = "saved " + file_name(*chosen);
+            if (Status saved = m_editor.save_project(*chosen); !saved)
+                report_error("Could not save the project", saved.error());
+            else
+                m_file_note = "saved " + file_name(*chosen);
         } else {
             (void)open_from_ui(*chosen);
         }
     }
-    if (std::optional<ExportRequest> request = m_export.gui(m_preview != nullptr)) m_export.show_result(export_motion(*request));
+    if (std::optional<ExportRequest> request = m_export.gui(m_preview != nullptr))
+        m_export.show_result(export_motion(*request));
 }
 
 }  // namespace motex::app

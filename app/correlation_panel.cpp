@@ -32,7 +32,8 @@ void CorrelationPanel::set_document(const Document* doc) {
     if (doc == nullptr) return;
     const Texture texture = make_texture(doc->motion);
     m_rho = pearson_correlation(texture.values);
-    for (const TextureColumn& column : texture.columns) m_names.push_back(texture_column_name(doc->motion.skeleton, column));
+    for (const TextureColumn& column : texture.columns)
+        m_names.push_back(texture_column_name(doc->motion.skeleton, column));
     m_groups = joint_groups(doc->motion.skeleton, texture.columns);
     show_picture();
 }
@@ -53,14 +54,15 @@ void CorrelationPanel::axis_labels(const PlotRect& plot, float label_width) {
     float last_label_end = -1e9f;
     for (const JointGroup& g : m_groups) {
         const float start = float(g.first) * cell;
-        draw->AddLine(ImVec2(x0 - 5.0f, y0 + start), ImVec2(x0, y0 + start), tick);      // left axis
-        draw->AddLine(ImVec2(x0 + start, y0 - 5.0f), ImVec2(x0 + start, y0), tick);      // top axis
+        draw->AddLine(ImVec2(x0 - 5.0f, y0 + start), ImVec2(x0, y0 + start), tick);  // left axis
+        draw->AddLine(ImVec2(x0 + start, y0 - 5.0f), ImVec2(x0 + start, y0), tick);  // top axis
         // A name where it fits: centred on its group, skipped when it would overlap the last.
         const float centre = y0 + start + 0.5f * float(g.count) * cell;
         if (centre - 0.5f * font < last_label_end) continue;
         std::string name = g.joint;
         while (!name.empty() && ImGui::CalcTextSize(name.c_str()).x > label_width - 8.0f) name.pop_back();
-        draw->AddText(ImVec2(x0 - 8.0f - ImGui::CalcTextSize(name.c_str()).x, centre - 0.5f * font), text, name.c_str());
+        draw->AddText(ImVec2(x0 - 8.0f - ImGui::CalcTextSize(name.c_str()).x, centre - 0.5f * font), text,
+                      name.c_str());
         last_label_end = centre + 0.5f * font;
     }
 }

@@ -9,8 +9,8 @@ namespace motex::app {
 
 namespace {
 
-constexpr Rgb8 kInputColor{232, 140, 52};    // the clip's bone orange
-constexpr Rgb8 kOutputColor{41, 184, 97};    // the preview's green
+constexpr Rgb8 kInputColor{232, 140, 52};  // the clip's bone orange
+constexpr Rgb8 kOutputColor{41, 184, 97};  // the preview's green
 constexpr int kExportWidth = 1200, kExportHeight = 400;
 
 // Each further channel a little darker, so overlaid curves of one source stay apart.
@@ -123,7 +123,8 @@ std::optional<int> CurvesPanel::gui(const Document* preview, int frame) {
     ImGui::EndGroup();
     if (frames > 0 && hovered_plot) {
         const float mouse_x = ImGui::GetIO().MousePos.x;
-        const int hovered = std::clamp(int(std::lround((mouse_x - origin.x) / std::max(x_scale, 1e-6f))), 0, int(frames) - 1);
+        const int hovered =
+            std::clamp(int(std::lround((mouse_x - origin.x) / std::max(x_scale, 1e-6f))), 0, int(frames) - 1);
         ImGui::SetTooltip("frame %d   range %.2f .. %.2f", hovered, range.lo, range.hi);
         if (pressed) return hovered;
     }

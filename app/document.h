@@ -3,9 +3,8 @@
 // every frame, the conversion to the render world, how big the figure is, where it walks).
 // The editable part (marks, trims, parameters) is not here but in the Editor's DocumentState
 // (app/model/editor.h); a Document is rebuilt from it when the clip or the in-place flag changes.
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "core/fk.h"

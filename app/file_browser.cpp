@@ -128,7 +128,8 @@ std::optional<std::string> FileBrowser::bottom_row() {
     }
     const float buttons = ImGui::GetFontSize() * 10.0f;
     ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - buttons, 80.0f));
-    if (ImGui::InputTextWithHint("##name", "file name", &m_name, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = chosen_path();
+    if (ImGui::InputTextWithHint("##name", "file name", &m_name, ImGuiInputTextFlags_EnterReturnsTrue))
+        chosen = chosen_path();
     ImGui::SameLine();
     ImGui::BeginDisabled(m_name.empty());
     if (ImGui::Button(m_mode == Mode::Open ? "Open" : "Save")) chosen = chosen_path();
@@ -156,7 +157,8 @@ std::optional<std::string> FileBrowser::gui() {
     path_row();
     if (!m_problem.empty()) ImGui::TextColored(ImVec4(0.95f, 0.55f, 0.55f, 1.0f), "%s", m_problem.c_str());
     const float bottom = ImGui::GetFrameHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y;
-    if (std::optional<std::string> picked = entry_list(std::max(ImGui::GetContentRegionAvail().y - bottom, 60.0f))) chosen = picked;
+    if (std::optional<std::string> picked = entry_list(std::max(ImGui::GetContentRegionAvail().y - bottom, 60.0f)))
+        chosen = picked;
     if (std::optional<std::string> picked = bottom_row()) chosen = picked;
     if (chosen) m_visible = false;
     if (!m_visible) ImGui::CloseCurrentPopup();

@@ -25,8 +25,8 @@ std::optional<int> FrameImagePanel::gui(int frame) {
         return std::nullopt;
     }
     if (!m_problem.empty()) ImGui::TextWrapped("%s", m_problem.c_str());
-    ImGui::TextDisabled("%d frames (rows) x %d channels (columns), each channel on its own range",
-                        m_doc->frame_count(), int(m_names.size()));
+    ImGui::TextDisabled("%d frames (rows) x %d channels (columns), each channel on its own range", m_doc->frame_count(),
+                        int(m_names.size()));
     const ImagePlotInput input = m_plot.draw(remaining_space(), frame);
     if (!input.hovered) return std::nullopt;
     const PlotCell cell = *input.hovered;

@@ -27,11 +27,12 @@ std::string FrameLog::summary() const {
     const std::vector<double> settled(m_ms.begin() + std::ptrdiff_t(m_settled_from), m_ms.end());
     const double all_mean = mean(m_ms);
     char text[256];
-    std::snprintf(text, sizeof text,
-                  "wall %.2f ms per frame (%.1f fps), p95 %.2f ms; the last %zu frames (after the last change of scale): "
-                  "wall %.2f ms per frame, p95 %.2f ms",
-                  all_mean, all_mean > 0.0 ? 1000.0 / all_mean : 0.0, percentile(m_ms, 0.95), settled.size(), mean(settled),
-                  percentile(settled, 0.95));
+    std::snprintf(
+        text, sizeof text,
+        "wall %.2f ms per frame (%.1f fps), p95 %.2f ms; the last %zu frames (after the last change of scale): "
+        "wall %.2f ms per frame, p95 %.2f ms",
+        all_mean, all_mean > 0.0 ? 1000.0 / all_mean : 0.0, percentile(m_ms, 0.95), settled.size(), mean(settled),
+        percentile(settled, 0.95));
     return text;
 }
 

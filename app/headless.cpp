@@ -9,8 +9,8 @@
 
 #include "app/frame_stats.h"
 #include "app/headless_stage.h"
-#include "core/io/png.h"
 #include "app/runners.h"
+#include "core/io/png.h"
 #include "render/gl_check.h"
 
 namespace motex::app {
@@ -27,7 +27,8 @@ int fail(const std::string& message) {
 
 // "motex: file:line:col: error: expected ..." (the error names its own file).
 int fail(const Error& error) {
-    std::fprintf(stderr, "motex: %s\n", error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
+    std::fprintf(stderr, "motex: %s\n",
+                 error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
     return 1;
 }
 
@@ -55,12 +56,13 @@ int run_benchmark(HeadlessStage& stage, int frames, int samples, int skeletons) 
     const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!app.gl_errors().empty()) return fail(app.gl_errors());
     if (!app.viewport().target_error().empty()) return fail(app.viewport().target_error());
-    std::printf("%d frames at %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s) on %s: %s; %.2f ms CPU per frame; "
-                "3D view render scale %s; %ld skeleton triangles in the last frame\n",
-                frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
-                render::gl_context_summary().c_str(), log.summary().c_str(), 1000.0 * cpu_seconds / frames,
-                render_counts_text(counts_since(settle_counts, app.viewport().render_counts())).c_str(),
-                app.skeleton_triangles());
+    std::printf(
+        "%d frames at %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s) on %s: %s; %.2f ms CPU per frame; "
+        "3D view render scale %s; %ld skeleton triangles in the last frame\n",
+        frames, stage.target->width(), stage.target->height(), samples, skeletons, skeletons == 1 ? "" : "s",
+        render::gl_context_summary().c_str(), log.summary().c_str(), 1000.0 * cpu_seconds / frames,
+        render_counts_text(counts_since(settle_counts, app.viewport().render_counts())).c_str(),
+        app.skeleton_triangles());
     return 0;
 }
 
@@ -124,7 +126,8 @@ int run_headless(const AppOptions& options) {
         return fail("expected --frame between 0 and " + std::to_string(editor.current_frame_count() - 1) + ", got " +
                     std::to_string(options.frame));
 
-    Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
+    Result<HeadlessStage> stage =
+        create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
     if (!stage) return fail(stage.error());
     stage->app->playback().seek(options.frame);
     stage->app->show_only(options.panel);

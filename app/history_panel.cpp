@@ -8,8 +8,10 @@ void HistoryPanel::handle_shortcuts(const ImGuiIO& io, Editor& editor) {
     if (io.WantTextInput || !io.KeyCtrl) return;
     // GLFW reports letters by their upper-case ASCII codes, whatever the keyboard layout.
     if (ImGui::IsKeyPressed('Z')) {
-        if (io.KeyShift) editor.redo();
-        else editor.undo();
+        if (io.KeyShift)
+            editor.redo();
+        else
+            editor.undo();
     }
     if (ImGui::IsKeyPressed('Y')) editor.redo();
     if (ImGui::IsKeyPressed('H', false)) toggle();
@@ -17,7 +19,8 @@ void HistoryPanel::handle_shortcuts(const ImGuiIO& io, Editor& editor) {
 
 void HistoryPanel::gui(Editor& editor) {
     if (!m_visible) return;
-    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f + ImGui::GetFrameHeight()), ImGuiCond_FirstUseEver);  // below the menu bar
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f + ImGui::GetFrameHeight()),
+                            ImGuiCond_FirstUseEver);  // below the menu bar
     ImGui::SetNextWindowSize(ImVec2(260.0f, 280.0f), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Undo history", &m_visible)) {
         const CommandStack& history = editor.history();

@@ -18,8 +18,8 @@ Picture thin_rows(const Picture& picture, int max_rows) {
     thinned.rgba.resize(std::size_t(thinned.width) * std::size_t(thinned.height) * 4);
     const std::size_t row_bytes = std::size_t(picture.width) * 4;
     for (int y = 0; y < thinned.height; ++y)
-        std::memcpy(thinned.rgba.data() + std::size_t(y) * row_bytes, picture.rgba.data() + std::size_t(y) * step * row_bytes,
-                    row_bytes);
+        std::memcpy(thinned.rgba.data() + std::size_t(y) * row_bytes,
+                    picture.rgba.data() + std::size_t(y) * step * row_bytes, row_bytes);
     return thinned;
 }
 

@@ -2,9 +2,9 @@
 // A picture plot inside an ImGui window: a grid of cells (columns x rows) drawn as a texture,
 // scaled to the space given, with hover and click reported as the cell under the mouse. The
 // frame image, provenance and correlation windows are built on it.
-#include <optional>
-
 #include <imgui.h>
+
+#include <optional>
 
 #include "core/error.h"
 #include "core/plot/pictures.h"

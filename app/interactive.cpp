@@ -62,7 +62,8 @@ public:
         std::error_code ec;
         std::filesystem::create_directories(std::filesystem::path(m_path).parent_path(), ec);
         if (Status saved = write_file_atomic(m_path, std::string_view(text, size)); !saved)
-            std::fprintf(stderr, "motex: warning: could not save the window layout: %s\n", saved.error().to_string().c_str());
+            std::fprintf(stderr, "motex: warning: could not save the window layout: %s\n",
+                         saved.error().to_string().c_str());
     }
 
 private:
@@ -92,11 +93,12 @@ public:
     }
     void report(const PlatformWindow& window, const AppOptions& options) const {
         const WindowPlacement placement = placement_of(window);
-        std::printf("%d frames in the window, %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s, the swap included) on %s: %s; "
-                    "3D view render scale %s\n",
-                    m_log.frames(), placement.width, placement.height, options.msaa_samples, options.skeletons,
-                    options.skeletons == 1 ? "" : "s", render::gl_context_summary().c_str(), m_log.summary().c_str(),
-                    render_counts_text(counts_since(m_counts_at_start, m_app.viewport().render_counts())).c_str());
+        std::printf(
+            "%d frames in the window, %dx%d (3D view %dx MSAA, ImGui, %d skeleton%s, the swap included) on %s: %s; "
+            "3D view render scale %s\n",
+            m_log.frames(), placement.width, placement.height, options.msaa_samples, options.skeletons,
+            options.skeletons == 1 ? "" : "s", render::gl_context_summary().c_str(), m_log.summary().c_str(),
+            render_counts_text(counts_since(m_counts_at_start, m_app.viewport().render_counts())).c_str());
     }
 
 private:
@@ -119,7 +121,8 @@ int run_interactive(const AppOptions& options) {
         std::fprintf(stderr, "motex: error: %s\n", window.error().message.c_str());
         return 1;
     }
-    if (settings.window.has_position && !options.size_given) (*window)->set_position(settings.window.x, settings.window.y);
+    if (settings.window.has_position && !options.size_given)
+        (*window)->set_position(settings.window.x, settings.window.y);
     ImGuiLayoutFile layout_file(imgui_layout_path(settings_path));
     layout_file.load();
     Result<render::SceneRenderer> renderer = render::SceneRenderer::create();
@@ -153,7 +156,8 @@ int run_interactive(const AppOptions& options) {
     std::string reported_gl_errors, title;
     while (!(*window)->should_close() && !app.quit_requested()) {
         (*window)->poll_events();
-        if (std::vector<std::string> dropped = (*window)->take_dropped_paths(); !dropped.empty()) (void)app.open_dropped(dropped);
+        if (std::vector<std::string> dropped = (*window)->take_dropped_paths(); !dropped.empty())
+            (void)app.open_dropped(dropped);
         const double now = (*window)->time_seconds();
         if (measurement && !measurement->frame(last, now)) break;
         const Layout layout = (*window)->begin_gui_frame();
@@ -169,7 +173,8 @@ int run_interactive(const AppOptions& options) {
         // Not while the recovery question is open: writing now would overwrite what it offers.
         if (!app.recovery_pending() && !measuring) {
             const Editor& editor = app.editor();
-            if (Status saved = autosave.update(editor.state(), editor.revision(), editor.is_clean(), editor.project_path(), now);
+            if (Status saved =
+                    autosave.update(editor.state(), editor.revision(), editor.is_clean(), editor.project_path(), now);
                 !saved)
                 std::fprintf(stderr, "motex: warning: autosave failed: %s\n", saved.error().to_string().c_str());
         }

@@ -6,7 +6,7 @@
 namespace motex::app {
 
 struct Layout {
-    float width = 0.0f;            // window, in ImGui (logical) units
+    float width = 0.0f;  // window, in ImGui (logical) units
     float height = 0.0f;
     float timeline_height = 0.0f;  // the bottom strip, logical units
     render::ViewRect viewport;     // the 3D view, framebuffer pixels (origin bottom left)

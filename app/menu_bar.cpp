@@ -15,8 +15,10 @@ void recent_menu(const std::vector<std::string>& recent, MenuChoice& choice) {
     for (size_t i = 0; i < recent.size(); ++i) {
         // The name to recognise it by, the folder to tell apart two files of the same name.
         const std::filesystem::path path(recent[i]);
-        const std::string label = std::to_string(i + 1) + "  " + path.filename().string() + "###recent" + std::to_string(i);
-        if (ImGui::MenuItem(label.c_str(), path.parent_path().string().c_str())) choice = {MenuAction::OpenRecent, recent[i]};
+        const std::string label =
+            std::to_string(i + 1) + "  " + path.filename().string() + "###recent" + std::to_string(i);
+        if (ImGui::MenuItem(label.c_str(), path.parent_path().string().c_str()))
+            choice = {MenuAction::OpenRecent, recent[i]};
     }
     ImGui::EndMenu();
 }
@@ -27,7 +29,8 @@ MenuChoice MenuBar::handle_shortcuts(const ImGuiIO& io) const {
     if (io.WantTextInput || !io.KeyCtrl) return {};
     // GLFW reports letters by their upper-case ASCII codes, whatever the keyboard layout.
     if (ImGui::IsKeyPressed('O', false)) return choose(io.KeyShift ? MenuAction::OpenProject : MenuAction::Open);
-    if (ImGui::IsKeyPressed('S', false)) return choose(io.KeyShift ? MenuAction::SaveProjectAs : MenuAction::SaveProject);
+    if (ImGui::IsKeyPressed('S', false))
+        return choose(io.KeyShift ? MenuAction::SaveProjectAs : MenuAction::SaveProject);
     if (ImGui::IsKeyPressed('E', false)) return choose(MenuAction::Export);
     if (ImGui::IsKeyPressed('Q', false)) return choose(MenuAction::Quit);
     return {};
@@ -43,7 +46,8 @@ MenuChoice MenuBar::gui(const std::vector<std::string>& recent, bool can_save, c
         recent_menu(recent, choice);
         ImGui::Separator();
         if (ImGui::MenuItem("Save project", "Ctrl+S", false, can_save)) choice = choose(MenuAction::SaveProject);
-        if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, can_save)) choice = choose(MenuAction::SaveProjectAs);
+        if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, can_save))
+            choice = choose(MenuAction::SaveProjectAs);
         if (ImGui::MenuItem("Export...", "Ctrl+E", false, can_save)) choice = choose(MenuAction::Export);
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) choice = choose(MenuAction::Quit);

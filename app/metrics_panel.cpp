@@ -72,8 +72,8 @@ void MetricsPanel::update(const Editor& editor, bool wait) {
     }
     const ClipState* clip = editor.state().current_clip();
     const std::shared_ptr<const Motion> motion = editor.current_motion();
-    const Key wanted{motion.get(), clip ? clip->trim_first : 0, clip && motion ? clip->trim_end(motion->frame_count()) : 0,
-                     m_preview ? m_generation : 0};
+    const Key wanted{motion.get(), clip ? clip->trim_first : 0,
+                     clip && motion ? clip->trim_end(motion->frame_count()) : 0, m_preview ? m_generation : 0};
     if (m_computed == wanted) return;
     m_computed = wanted;
     std::shared_ptr<const Motion> input;
@@ -97,7 +97,8 @@ void MetricsPanel::gui() {
     ImGui::TableSetupColumn("synthesized");
     ImGui::TableHeadersRow();
     const MetricsPair& p = m_shown;
-    row("frames", p, [](const MotionMetrics& m) { return std::to_string(m.frames) + " (" + fixed(m.duration_s, 2) + " s)"; });
+    row("frames", p,
+        [](const MotionMetrics& m) { return std::to_string(m.frames) + " (" + fixed(m.duration_s, 2) + " s)"; });
     row("foot-skate ratio", p, [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->ratio, 3) : "-"; });
     row("sliding (mm/frame)", p, [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->sliding_mm, 2) : "-"; });
     row("jerk mean (m/s^3)", p, [](const MotionMetrics& m) { return fixed(m.jerk.mean_m_s3, 0); });
@@ -105,7 +106,8 @@ void MetricsPanel::gui() {
     row("seams", p, worst_seam);
     row("coverage", p, [](const MotionMetrics& m) { return m.coverage ? fixed(m.coverage->ratio, 2) : "-"; });
     row("longest verbatim run", p, [](const MotionMetrics& m) {
-        return m.novelty ? fixed(m.novelty->longest_run_s, 2) + " s (" + std::to_string(m.novelty->longest_run_frames) + " frames)"
+        return m.novelty ? fixed(m.novelty->longest_run_s, 2) + " s (" + std::to_string(m.novelty->longest_run_frames) +
+                               " frames)"
                          : "-";
     });
     row("strides (touchdowns)", p, [](const MotionMetrics& m) { return std::to_string(m.strides.touchdown.count); });

@@ -23,7 +23,8 @@ struct MetricsPair {
 class MetricsPanel {
 public:
     // The preview changed (null: none); `generation` counts previews so a new one is seen.
-    void set_preview(const Document* preview, std::shared_ptr<const MethodOutput> output, unsigned long long generation);
+    void set_preview(const Document* preview, std::shared_ptr<const MethodOutput> output,
+                     unsigned long long generation);
     // Starts a computation when the input (current clip and trim) or the preview changed and
     // none is running; takes a finished one. `wait` blocks until it is done (headless runs).
     void update(const Editor& editor, bool wait);

@@ -50,7 +50,8 @@ void PcaPanel::update(const Editor& editor) {
         m_problem = "No motion loaded.";
         return;
     }
-    Key key{motion.get(), clip->trim_first, clip->trim_end(motion->frame_count()), {}, editor.state().synthesis.overlap};
+    Key key{
+        motion.get(), clip->trim_first, clip->trim_end(motion->frame_count()), {}, editor.state().synthesis.overlap};
     std::vector<int> marks;
     for (const int mark : clip->marks)
         if (mark >= std::get<1>(key) && mark <= std::get<2>(key)) marks.push_back(mark);

@@ -27,7 +27,7 @@ private:
 
     std::optional<Key> m_key;
     std::optional<PcaModel> m_model;
-    std::string m_problem;   // why there is no model, or why an edit was refused
+    std::string m_problem;  // why there is no model, or why an edit was refused
     int m_drag_id = 0;
     unsigned long long m_draws = 0;  // random-coefficient presses, to vary the draw
 };

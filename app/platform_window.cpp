@@ -102,7 +102,8 @@ void PlatformWindow::setup_imgui(bool headless) {
     int window_width = 1, framebuffer_width = 1, h = 0;
     glfwGetWindowSize(m_window, &window_width, &h);
     glfwGetFramebufferSize(m_window, &framebuffer_width, &h);
-    const float pixel_ratio = headless ? 1.0f : std::max(float(framebuffer_width) / float(std::max(window_width, 1)), 1.0f);
+    const float pixel_ratio =
+        headless ? 1.0f : std::max(float(framebuffer_width) / float(std::max(window_width, 1)), 1.0f);
     m_ui_scale = content_scale / pixel_ratio;
     if (std::filesystem::exists(kFontPath)) io.Fonts->AddFontFromFileTTF(kFontPath, kFontSize * content_scale);
     io.FontGlobalScale = 1.0f / pixel_ratio;
@@ -152,7 +153,8 @@ Layout PlatformWindow::begin_gui_frame(int forced_width, int forced_height) {
     ImGui::NewFrame();
     const ImGuiStyle& style = ImGui::GetStyle();
     const StripMetrics metrics{ImGui::GetFontSize(), style.FramePadding.y, style.ItemSpacing.y, style.WindowPadding.y};
-    return compute_layout(io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.y, timeline_strip_height(metrics));
+    return compute_layout(io.DisplaySize.x, io.DisplaySize.y, io.DisplayFramebufferScale.y,
+                          timeline_strip_height(metrics));
 }
 
 void PlatformWindow::render_gui() {

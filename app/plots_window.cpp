@@ -23,8 +23,8 @@ bool has_picture(PanelId panel) {
 
 std::string rect_text(const PlotRect& r, int columns, int rows) {
     char text[160];
-    std::snprintf(text, sizeof text, "plot %.1f,%.1f %.1fx%.1f, %d columns x %d rows", r.x, r.y, r.width, r.height, columns,
-                  rows);
+    std::snprintf(text, sizeof text, "plot %.1f,%.1f %.1fx%.1f, %d columns x %d rows", r.x, r.y, r.width, r.height,
+                  columns, rows);
     return text;
 }
 
@@ -79,7 +79,8 @@ std::optional<int> PlotsWindow::gui_solo(PanelId panel, const Layout& layout, Ed
                                          int frame) {
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(layout.width, layout.height), ImGuiCond_Always);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
+    const ImGuiWindowFlags flags =
+        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
     std::optional<int> seek;
     m_metrics_shown = m_pca_shown = false;
     if (ImGui::Begin(kTitles[static_cast<int>(panel)], nullptr, flags)) seek = panel_gui(panel, editor, preview, frame);
@@ -91,13 +92,23 @@ std::optional<int> PlotsWindow::panel_gui(PanelId panel, Editor& editor, const D
     m_metrics_shown = m_metrics_shown || panel == PanelId::Metrics;
     m_pca_shown = m_pca_shown || panel == PanelId::Pca;
     switch (panel) {
-        case PanelId::FrameImage: return m_frame_image.gui(frame);
-        case PanelId::Provenance: return m_provenance.gui(frame);
-        case PanelId::Correlation: m_correlation.gui(); break;
-        case PanelId::Curves: return m_curves.gui(preview, frame);
-        case PanelId::Metrics: m_metrics.gui(); break;
-        case PanelId::Pca: m_pca.gui(editor); break;
-        case PanelId::Viewport: break;
+        case PanelId::FrameImage:
+            return m_frame_image.gui(frame);
+        case PanelId::Provenance:
+            return m_provenance.gui(frame);
+        case PanelId::Correlation:
+            m_correlation.gui();
+            break;
+        case PanelId::Curves:
+            return m_curves.gui(preview, frame);
+        case PanelId::Metrics:
+            m_metrics.gui();
+            break;
+        case PanelId::Pca:
+            m_pca.gui(editor);
+            break;
+        case PanelId::Viewport:
+            break;
     }
     return std::nullopt;
 }
@@ -120,11 +131,22 @@ void PlotsWindow::export_controls(PanelId panel, const Document* preview, int fr
 Result<Picture> PlotsWindow::export_picture(PanelId panel, const Document* preview, int frame) const {
     Picture picture;
     switch (panel) {
-        case PanelId::FrameImage: picture = m_frame_image.export_picture(); break;
-        case PanelId::Provenance: picture = m_provenance.export_picture(); break;
-        case PanelId::Correlation: picture = m_correlation.export_picture(); break;
-        case PanelId::Curves: picture = m_curves.export_picture(preview, frame); break;
-        default: return make_error("", std::string("expected a panel with a plot (frame-image, provenance, correlation, curves), got ") + panel_name(panel));
+        case PanelId::FrameImage:
+            picture = m_frame_image.export_picture();
+            break;
+        case PanelId::Provenance:
+            picture = m_provenance.export_picture();
+            break;
+        case PanelId::Correlation:
+            picture = m_correlation.export_picture();
+            break;
+        case PanelId::Curves:
+            picture = m_curves.export_picture(preview, frame);
+            break;
+        default:
+            return make_error(
+                "", std::string("expected a panel with a plot (frame-image, provenance, correlation, curves), got ") +
+                        panel_name(panel));
     }
     if (picture.width == 0 || picture.height == 0)
         return make_error("", std::string("expected something to plot in ") + panel_name(panel) +
@@ -132,20 +154,27 @@ Result<Picture> PlotsWindow::export_picture(PanelId panel, const Document* previ
     return picture;
 }
 
-Result<PlotSize> PlotsWindow::export_png(PanelId panel, const std::string& path, const Document* preview, int frame) const {
+Result<PlotSize> PlotsWindow::export_png(PanelId panel, const std::string& path, const Document* preview,
+                                         int frame) const {
     Result<Picture> picture = export_picture(panel, preview, frame);
     if (!picture) return picture.error();
-    if (Status written = write_png(path, picture->rgba, picture->width, picture->height); !written) return written.error();
+    if (Status written = write_png(path, picture->rgba, picture->width, picture->height); !written)
+        return written.error();
     return PlotSize{picture->width, picture->height};
 }
 
 std::string PlotsWindow::geometry(PanelId panel) const {
     switch (panel) {
-        case PanelId::FrameImage: return rect_text(m_frame_image.plot().rect(), m_frame_image.plot().columns(), m_frame_image.plot().rows());
-        case PanelId::Provenance: return rect_text(m_provenance.plot().rect(), m_provenance.plot().columns(), m_provenance.plot().rows());
-        case PanelId::Correlation: return rect_text(m_correlation.plot().rect(), m_correlation.plot().columns(), m_correlation.plot().rows());
-        case PanelId::Curves: return rect_text(m_curves.rect(), int(m_curves.selected().size()), 0);
-        default: return "";
+        case PanelId::FrameImage:
+            return rect_text(m_frame_image.plot().rect(), m_frame_image.plot().columns(), m_frame_image.plot().rows());
+        case PanelId::Provenance:
+            return rect_text(m_provenance.plot().rect(), m_provenance.plot().columns(), m_provenance.plot().rows());
+        case PanelId::Correlation:
+            return rect_text(m_correlation.plot().rect(), m_correlation.plot().columns(), m_correlation.plot().rows());
+        case PanelId::Curves:
+            return rect_text(m_curves.rect(), int(m_curves.selected().size()), 0);
+        default:
+            return "";
     }
 }
 

@@ -15,8 +15,8 @@
 #include "app/frame_image_panel.h"
 #include "app/layout.h"
 #include "app/metrics_panel.h"
-#include "app/panel_id.h"
 #include "app/model/editor.h"
+#include "app/panel_id.h"
 #include "app/pca_panel.h"
 #include "app/provenance_panel.h"
 
@@ -43,7 +43,8 @@ public:
     // Draws the docked window; returns a frame to seek to (a click on a plot).
     std::optional<int> gui(const Layout& layout, Editor& editor, const Document* preview, int frame);
     // Draws only `panel` over the whole window.
-    std::optional<int> gui_solo(PanelId panel, const Layout& layout, Editor& editor, const Document* preview, int frame);
+    std::optional<int> gui_solo(PanelId panel, const Layout& layout, Editor& editor, const Document* preview,
+                                int frame);
 
     // The panel's plot as a picture (what Export PNG writes); fails for a panel without one
     // or with nothing to plot yet.

@@ -6,7 +6,8 @@
 
 namespace motex::app {
 
-void ProvenancePanel::set_preview(const Document* preview, std::shared_ptr<const MethodOutput> output, int input_frames) {
+void ProvenancePanel::set_preview(const Document* preview, std::shared_ptr<const MethodOutput> output,
+                                  int input_frames) {
     m_plot.clear();
     m_names.clear();
     m_problem.clear();

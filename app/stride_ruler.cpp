@@ -71,7 +71,8 @@ void StrideRuler::gui(Playback& playback, Editor& editor, float height) {
         draw->AddRectFilled(ImVec2(scale.x_of(marks[i]), top + 3.0f), ImVec2(scale.x_of(marks[i + 1]), bottom - 3.0f),
                             i % 2 == 0 ? kBandEven : kBandOdd);
     const int trim_first = clip->trim_first, trim_last = clip->trim_end(frames);
-    if (trim_first > 0) draw->AddRectFilled(ImVec2(origin.x, top), ImVec2(scale.x_of(trim_first), bottom), kTrimmedAway);
+    if (trim_first > 0)
+        draw->AddRectFilled(ImVec2(origin.x, top), ImVec2(scale.x_of(trim_first), bottom), kTrimmedAway);
     if (trim_last < frames - 1)
         draw->AddRectFilled(ImVec2(scale.x_of(trim_last), top), ImVec2(origin.x + width, bottom), kTrimmedAway);
     for (const int mark : marks) {
@@ -80,7 +81,8 @@ void StrideRuler::gui(Playback& playback, Editor& editor, float height) {
                       mark == m_selected ? 3.0f : 2.0f);
     }
     const float cursor = scale.x_of(playback.frame());
-    draw->AddTriangleFilled(ImVec2(cursor - 4.0f, top), ImVec2(cursor + 4.0f, top), ImVec2(cursor, top + 6.0f), kCursor);
+    draw->AddTriangleFilled(ImVec2(cursor - 4.0f, top), ImVec2(cursor + 4.0f, top), ImVec2(cursor, top + 6.0f),
+                            kCursor);
     draw->AddLine(ImVec2(cursor, top), ImVec2(cursor, bottom), kCursor, 1.0f);
 
     const float mouse_x = ImGui::GetIO().MousePos.x;
@@ -90,8 +92,10 @@ void StrideRuler::gui(Playback& playback, Editor& editor, float height) {
         m_problem.clear();
     }
     if (ImGui::IsItemActive()) {
-        if (m_drag_id != 0) drag_to(scale.frame_at(mouse_x), editor);
-        else playback.seek(scale.frame_at(mouse_x));
+        if (m_drag_id != 0)
+            drag_to(scale.frame_at(mouse_x), editor);
+        else
+            playback.seek(scale.frame_at(mouse_x));
     } else {
         m_drag_id = 0;
     }

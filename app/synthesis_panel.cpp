@@ -53,7 +53,8 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
     constexpr float kRoomyWidth = 900.0f;
     bool run_now = false;
     ImGui::SetNextWindowCollapsed(window_width < kRoomyWidth, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f + ImGui::GetFrameHeight()), ImGuiCond_FirstUseEver);  // below the menu bar
+    ImGui::SetNextWindowPos(ImVec2(12.0f, 12.0f + ImGui::GetFrameHeight()),
+                            ImGuiCond_FirstUseEver);  // below the menu bar
     ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Synthesis")) {
         ImGui::End();

@@ -9,8 +9,8 @@ namespace motex::app {
 
 struct SynthesisStatus {
     bool running = false;
-    bool live = true;          // re-synthesize on every change
-    std::string message;       // "1200 frames in 31 ms" or the engine's error
+    bool live = true;               // re-synthesize on every change
+    std::string message;            // "1200 frames in 31 ms" or the engine's error
     double progress = 0.0;          // of the running request, 0 .. 1
     double running_seconds = 0.0;   // how long it has been running
     bool cancel_requested = false;  // set by the panel's Cancel button, cleared by the app

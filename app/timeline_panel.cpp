@@ -29,9 +29,7 @@ std::string status_text(const Document& doc) {
     return text;
 }
 
-void TimelinePanel::report(const Status& status) {
-    m_problem = status ? std::string() : status.error().message;
-}
+void TimelinePanel::report(const Status& status) { m_problem = status ? std::string() : status.error().message; }
 
 void TimelinePanel::add_mark_here(const Playback& playback, Editor& editor) {
     const Status added = editor.add_mark(playback.frame());
@@ -89,7 +87,8 @@ void TimelinePanel::gui(const Layout& layout, Playback& playback, Editor& editor
         ImGui::SameLine();
         if (ImGui::Button("<")) playback.step(-1);
         ImGui::SameLine();
-        if (ImGui::Button(playback.playing() ? "Pause" : "Play", ImVec2(ImGui::GetFontSize() * 4.0f, 0.0f))) playback.toggle();
+        if (ImGui::Button(playback.playing() ? "Pause" : "Play", ImVec2(ImGui::GetFontSize() * 4.0f, 0.0f)))
+            playback.toggle();
         ImGui::SameLine();
         if (ImGui::Button(">")) playback.step(+1);
         ImGui::SameLine();
@@ -102,7 +101,8 @@ void TimelinePanel::gui(const Layout& layout, Playback& playback, Editor& editor
         ImGui::SetNextItemWidth(std::max(ImGui::GetContentRegionAvail().x - label_width, 50.0f));
         int frame = playback.frame();
         const int last = std::max(playback.frame_count() - 1, 0);
-        if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d", ImGuiSliderFlags_AlwaysClamp)) playback.seek(frame);
+        if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d", ImGuiSliderFlags_AlwaysClamp))
+            playback.seek(frame);
         ImGui::SameLine();
         ImGui::TextUnformatted(time_label);
 
@@ -112,9 +112,12 @@ void TimelinePanel::gui(const Layout& layout, Playback& playback, Editor& editor
 
         ImGui::Separator();
         const std::string& problem = m_problem.empty() ? m_ruler.problem() : m_problem;
-        if (!problem.empty()) ImGui::TextColored(ImVec4(0.95f, 0.55f, 0.55f, 1.0f), "%s", problem.c_str());
-        else if (doc != nullptr) ImGui::TextUnformatted(status_text(*doc).c_str());
-        else ImGui::TextDisabled("%s", note.c_str());
+        if (!problem.empty())
+            ImGui::TextColored(ImVec4(0.95f, 0.55f, 0.55f, 1.0f), "%s", problem.c_str());
+        else if (doc != nullptr)
+            ImGui::TextUnformatted(status_text(*doc).c_str());
+        else
+            ImGui::TextDisabled("%s", note.c_str());
     }
     ImGui::End();
 }

@@ -11,12 +11,12 @@ constexpr double kTrailBeforeS = 1.0;
 constexpr double kTrailAfterS = 0.5;
 constexpr float kTrailHalfWidth = 0.008f;  // metres: a thin line at the usual viewing distance
 constexpr float kTrailAlpha = 0.85f;
-constexpr float kFadedOut = 0.01f;         // samples fainter than this are left out
+constexpr float kFadedOut = 0.01f;  // samples fainter than this are left out
 
-constexpr float kFootHalfLength = 0.11f;   // metres: about a shoe
+constexpr float kFootHalfLength = 0.11f;  // metres: about a shoe
 constexpr float kFootHalfWidth = 0.045f;
 constexpr float kFootAlpha = 0.42f;
-constexpr float kPlantedAlpha = 0.85f;     // the footprint the foot is on now
+constexpr float kPlantedAlpha = 0.85f;  // the footprint the foot is on now
 constexpr float kRimWidth = 0.012f;
 
 constexpr float kStrideHalfLength = 0.32f;  // across the path: wider than the feet are apart
@@ -59,7 +59,8 @@ void MotionOverlay::build(const Document& doc, const glm::vec3& offset, std::spa
         if (joint < 0 || joint >= doc.poses.joint_count()) continue;
         std::vector<glm::vec3>& track = m_tracks.emplace_back();
         track.reserve(size_t(m_frames));
-        for (int t = 0; t < m_frames; ++t) track.push_back(doc.frame.to_world(doc.poses.at(t, joint).position) + offset);
+        for (int t = 0; t < m_frames; ++t)
+            track.push_back(doc.frame.to_world(doc.poses.at(t, joint).position) + offset);
     }
 }
 
@@ -130,7 +131,9 @@ void ViewportOverlays::set_preview(const Document* preview, const glm::vec3& off
     rebuild_preview();
 }
 
-bool ViewportOverlays::has_trail(int joint) const { return joint >= 0 && joint < int(m_trail.size()) && m_trail[size_t(joint)]; }
+bool ViewportOverlays::has_trail(int joint) const {
+    return joint >= 0 && joint < int(m_trail.size()) && m_trail[size_t(joint)];
+}
 
 void ViewportOverlays::set_trail(int joint, bool on) {
     if (joint < 0 || joint >= int(m_trail.size()) || has_trail(joint) == on) return;
@@ -177,8 +180,8 @@ void ViewportOverlays::set_marks(std::span<const int> marks) {
         const glm::vec2 forward = world_direction(*m_clip, place.forward, {1.0f, 0.0f});
         // The walker's left of `forward` (x/z of up x forward).
         const int index = int(std::lower_bound(m_marks.begin(), m_marks.end(), place.frame) - m_marks.begin());
-        m_mark_places.push_back({index, world_xz(*m_clip, place.position, glm::vec3(0.0f)), glm::vec2(forward.y, -forward.x),
-                                 forward});
+        m_mark_places.push_back(
+            {index, world_xz(*m_clip, place.position, glm::vec3(0.0f)), glm::vec2(forward.y, -forward.x), forward});
     }
 }
 
@@ -210,7 +213,8 @@ void ViewportOverlays::add_stride_marks(int frame, render::OverlayScene& out) co
         out.add_point({top, 0.004f, with_alpha(overlay_colors::kStrideLine, alpha)});
         if (!starts_stride) continue;
         const glm::vec3& band = index % 2 == 0 ? overlay_colors::kBandEven : overlay_colors::kBandOdd;
-        const glm::vec4 pennant = with_alpha(bounds_current && index == current ? glm::mix(band, glm::vec3(1.0f), 0.25f) : band, 0.95f);
+        const glm::vec4 pennant =
+            with_alpha(bounds_current && index == current ? glm::mix(band, glm::vec3(1.0f), 0.25f) : band, 0.95f);
         const glm::vec3 along(place.forward.x, 0.0f, place.forward.y);
         const glm::vec3 mid = top - glm::vec3(0.0f, kPennantHalfHeight, 0.0f);
         out.begin_ribbon();

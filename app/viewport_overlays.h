@@ -4,11 +4,10 @@
 // that depends only on a document (contacts, every frame's trail positions, the marks'
 // places) is computed when the document, the marks or the chosen joints change; each frame
 // only picks what shows around the current frame into a render::OverlayScene.
+#include <glm/glm.hpp>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "app/document.h"
 #include "app/model/viewport_overlays.h"
@@ -26,11 +25,11 @@ struct OverlayOptions {
 // Overlay colours, sRGB: none is the bones' orange or the preview's green, and the stride
 // marks take the timeline ruler's colours (app/stride_ruler.cpp).
 namespace overlay_colors {
-inline constexpr glm::vec3 kTrail{0.93f, 0.38f, 0.86f};       // magenta
-inline constexpr glm::vec3 kLeftFoot{0.52f, 0.45f, 1.0f};     // violet blue
-inline constexpr glm::vec3 kRightFoot{1.0f, 0.32f, 0.36f};    // red
-inline constexpr glm::vec3 kStrideLine{0.47f, 0.84f, 0.98f};  // the ruler's mark
-inline constexpr glm::vec3 kBandEven{0.204f, 0.329f, 0.486f}; // the ruler's bands
+inline constexpr glm::vec3 kTrail{0.93f, 0.38f, 0.86f};        // magenta
+inline constexpr glm::vec3 kLeftFoot{0.52f, 0.45f, 1.0f};      // violet blue
+inline constexpr glm::vec3 kRightFoot{1.0f, 0.32f, 0.36f};     // red
+inline constexpr glm::vec3 kStrideLine{0.47f, 0.84f, 0.98f};   // the ruler's mark
+inline constexpr glm::vec3 kBandEven{0.204f, 0.329f, 0.486f};  // the ruler's bands
 inline constexpr glm::vec3 kBandOdd{0.157f, 0.251f, 0.384f};
 }  // namespace overlay_colors
 
@@ -95,7 +94,7 @@ private:
     std::vector<char> m_trail;  // per clip joint
     std::vector<int> m_marks;
     struct MarkPlace {
-        int index;  // into m_marks
+        int index;         // into m_marks
         glm::vec2 center;  // world x/z
         glm::vec2 across;  // unit, across the walking direction (to the walker's left)
         glm::vec2 forward;

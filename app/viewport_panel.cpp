@@ -94,7 +94,7 @@ void ViewportPanel::add_copies(const Document& doc, int frame) {
 }
 
 ViewportPanel::SceneKey ViewportPanel::scene_key(const Layout& layout, const Document* doc, const Document* preview,
-                                                int frame, std::span<const int> marks) const {
+                                                 int frame, std::span<const int> marks) const {
     SceneKey key;
     key.camera_target = m_camera.target;
     key.yaw = m_camera.yaw_degrees;
@@ -116,7 +116,8 @@ ViewportPanel::SceneKey ViewportPanel::scene_key(const Layout& layout, const Doc
     return key;
 }
 
-void ViewportPanel::build_characters(const Document* doc, const Document* preview, int frame, std::span<const int> marks) {
+void ViewportPanel::build_characters(const Document* doc, const Document* preview, int frame,
+                                     std::span<const int> marks) {
     m_characters.clear();
     if (doc == nullptr) return;
     pose_at(*doc, frame, m_pose);
@@ -145,8 +146,8 @@ std::optional<render::RenderQuality> ViewportPanel::choose_quality(bool changed,
     return std::nullopt;
 }
 
-void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect, render::RenderQuality quality,
-                                 bool with_overlays) {
+void ViewportPanel::render_scene(render::SceneRenderer& renderer, const render::ViewRect& rect,
+                                 render::RenderQuality quality, bool with_overlays) {
     const int width = std::max(1, int(std::lround(float(rect.width) * quality.scale)));
     const int height = std::max(1, int(std::lround(float(rect.height) * quality.scale)));
     const render::OverlayScene* overlays = with_overlays ? &m_scene : nullptr;
@@ -170,7 +171,8 @@ void ViewportPanel::display(render::SceneRenderer& renderer, const Layout& layou
                             const Document* preview, int frame, std::span<const int> marks) {
     const Clock::time_point now = Clock::now();
     // The time since the last display is the whole previous frame (ImGui and the swap included).
-    if (m_last_was_dynamic) m_resolution.add_frame(std::chrono::duration<double, std::milli>(now - m_last_display).count());
+    if (m_last_was_dynamic)
+        m_resolution.add_frame(std::chrono::duration<double, std::milli>(now - m_last_display).count());
     m_last_display = now;
     m_last_was_dynamic = false;
     const render::ViewRect& rect = layout.viewport;
@@ -198,7 +200,8 @@ void ViewportPanel::gui(const Layout& layout) {
                                    ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoInputs;
     const float margin = ImGui::GetFontSize() * 0.7f;
     // Below the main menu bar (one frame height).
-    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, margin + ImGui::GetFrameHeight()), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, margin + ImGui::GetFrameHeight()), ImGuiCond_Always,
+                            ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.35f);
     if (ImGui::Begin("##viewport-help", nullptr, flags)) {
         ImGui::TextDisabled("drag: orbit   wheel: zoom   F: frame");
@@ -211,27 +214,33 @@ void ViewportPanel::gui(const Layout& layout) {
 void ViewportPanel::options_gui(const Layout& layout) {
     const float margin = ImGui::GetFontSize() * 0.7f;
     // Bottom right of the 3D view, just above the timeline; collapsed until asked for.
-    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, layout.height - layout.timeline_height - margin), ImGuiCond_Always,
-                            ImVec2(1.0f, 1.0f));
+    ImGui::SetNextWindowPos(ImVec2(layout.width - margin, layout.height - layout.timeline_height - margin),
+                            ImGuiCond_Always, ImVec2(1.0f, 1.0f));
     ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.8f);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing;
+    const ImGuiWindowFlags flags =
+        ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing;
     if (ImGui::Begin("Overlays", nullptr, flags)) {
         ImGui::Checkbox("Bone trails", &m_options.trails);
         ImGui::Checkbox("Foot contacts", &m_options.contacts);
         ImGui::SameLine();
-        ImGui::TextColored(ImVec4(overlay_colors::kLeftFoot.r, overlay_colors::kLeftFoot.g, overlay_colors::kLeftFoot.b, 1.0f), "left");
+        ImGui::TextColored(
+            ImVec4(overlay_colors::kLeftFoot.r, overlay_colors::kLeftFoot.g, overlay_colors::kLeftFoot.b, 1.0f),
+            "left");
         ImGui::SameLine();
-        ImGui::TextColored(ImVec4(overlay_colors::kRightFoot.r, overlay_colors::kRightFoot.g, overlay_colors::kRightFoot.b, 1.0f),
-                           "right");
+        ImGui::TextColored(
+            ImVec4(overlay_colors::kRightFoot.r, overlay_colors::kRightFoot.g, overlay_colors::kRightFoot.b, 1.0f),
+            "right");
         ImGui::Checkbox("Stride marks", &m_options.stride_marks);
         const std::vector<std::string>& names = m_overlays.joint_names();
         if (!names.empty() && ImGui::TreeNode("Trail joints")) {
             const float rows = std::min(float(names.size()), 10.0f);
-            if (ImGui::BeginChild("##trail-joints", ImVec2(ImGui::GetFontSize() * 14.0f, rows * ImGui::GetFrameHeightWithSpacing()))) {
+            if (ImGui::BeginChild("##trail-joints",
+                                  ImVec2(ImGui::GetFontSize() * 14.0f, rows * ImGui::GetFrameHeightWithSpacing()))) {
                 for (size_t j = 0; j < names.size(); ++j) {
                     bool on = m_overlays.has_trail(int(j));
-                    if (ImGui::Checkbox((names[j] + "##trail" + std::to_string(j)).c_str(), &on)) m_overlays.set_trail(int(j), on);
+                    if (ImGui::Checkbox((names[j] + "##trail" + std::to_string(j)).c_str(), &on))
+                        m_overlays.set_trail(int(j), on);
                 }
             }
             ImGui::EndChild();

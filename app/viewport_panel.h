@@ -121,7 +121,7 @@ private:
     std::string m_target_error;
     unsigned long long m_documents_generation = 0;  // counts set_documents calls
     SceneKey m_last_key;
-    bool m_has_picture = false;   // the target holds the picture of m_last_key
+    bool m_has_picture = false;  // the target holds the picture of m_last_key
     render::RenderQuality m_picture_quality;
     bool m_last_was_dynamic = false;  // the previous frame rendered at the controller's scale
     Clock::time_point m_last_display{};

@@ -17,7 +17,9 @@ bool is_identity_rotation(const Quat& q) {
 
 namespace {
 
-ChannelType rotation_channel(Axis axis) { return static_cast<ChannelType>(static_cast<int>(ChannelType::Xrotation) + static_cast<int>(axis)); }
+ChannelType rotation_channel(Axis axis) {
+    return static_cast<ChannelType>(static_cast<int>(ChannelType::Xrotation) + static_cast<int>(axis));
+}
 
 int rotation_channel_count(const Joint& joint) {
     int n = 0;
@@ -66,19 +68,22 @@ Motion bake_joint_axes(const Motion& motion) {
         const Joint& to = out.skeleton.joints[j];
         if (!baked[j]) {
             for (size_t i = 0; i < from.channels.size(); ++i)
-                out.frames.col(to.first_column + Eigen::Index(i)) = motion.frames.col(from.first_column + Eigen::Index(i));
+                out.frames.col(to.first_column + Eigen::Index(i)) =
+                    motion.frames.col(from.first_column + Eigen::Index(i));
             continue;
         }
         // Position channels keep their values; they come first in the baked joint.
         int next = to.first_column;
         for (size_t i = 0; i < from.channels.size(); ++i)
-            if (is_position(from.channels[i])) out.frames.col(next++) = motion.frames.col(from.first_column + Eigen::Index(i));
+            if (is_position(from.channels[i]))
+                out.frames.col(next++) = motion.frames.col(from.first_column + Eigen::Index(i));
         const std::vector<double> zeros(to.channels.size(), 0.0);
         for (int t = 0; t < frames; ++t) {
             const Quat local = local_transform(from, frame_span(motion.frames, t)).rotation;
             const std::span<double> row(out.frames.row(t).data() + to.first_column, to.channels.size());
             const std::span<const double> previous =
-                t > 0 ? frame_span(out.frames, t - 1).subspan(static_cast<std::size_t>(to.first_column), to.channels.size())
+                t > 0 ? frame_span(out.frames, t - 1)
+                            .subspan(static_cast<std::size_t>(to.first_column), to.channels.size())
                       : std::span<const double>(zeros);
             set_rotation_channels(to, local, previous, row);
         }

@@ -68,7 +68,8 @@ std::vector<Vec3> rest_positions(const Skeleton& skeleton) {
 
 PoseTrack forward_kinematics(const Motion& motion) {
     PoseTrack track(motion.frame_count(), motion.skeleton.joint_count());
-    for (int t = 0; t < motion.frame_count(); ++t) world_transforms(motion.skeleton, frame_span(motion.frames, t), track.frame(t));
+    for (int t = 0; t < motion.frame_count(); ++t)
+        world_transforms(motion.skeleton, frame_span(motion.frames, t), track.frame(t));
     return track;
 }
 

@@ -42,7 +42,9 @@ public:
     int joint_count() const { return m_joints; }
     const JointTransform& at(int frame, int joint) const { return m_data[size_t(frame) * m_joints + joint]; }
     std::span<JointTransform> frame(int t) { return {m_data.data() + size_t(t) * m_joints, size_t(m_joints)}; }
-    std::span<const JointTransform> frame(int t) const { return {m_data.data() + size_t(t) * m_joints, size_t(m_joints)}; }
+    std::span<const JointTransform> frame(int t) const {
+        return {m_data.data() + size_t(t) * m_joints, size_t(m_joints)};
+    }
 
 private:
     int m_frames = 0;

@@ -11,10 +11,10 @@ namespace motex {
 Quat rotation_between(const Vec3& from, const Vec3& to);
 
 struct TwoBoneSolution {
-    double bend = 0.0;  // radians to add about the hinge axis at the knee (right hand rule)
+    double bend = 0.0;               // radians to add about the hinge axis at the knee (right hand rule)
     Quat swing{1.0, 0.0, 0.0, 0.0};  // world rotation about the hip, applied after the bend
-    bool reached = false;  // false when the target lies beyond what the hinge can reach: the
-                           // ankle then ends as near as the hinge allows, on the line to it
+    bool reached = false;            // false when the target lies beyond what the hinge can reach: the
+                                     // ankle then ends as near as the hinge allows, on the line to it
 };
 
 // Rotates the lower bone (knee -> ankle) about the unit `hinge_axis` through the knee so the

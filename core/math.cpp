@@ -5,9 +5,7 @@
 
 namespace motex {
 
-std::string RotationOrder::name() const {
-    return {axis_letter(axes[0]), axis_letter(axes[1]), axis_letter(axes[2])};
-}
+std::string RotationOrder::name() const { return {axis_letter(axes[0]), axis_letter(axes[1]), axis_letter(axes[2])}; }
 
 bool RotationOrder::parse(const std::string& text, RotationOrder& out) {
     if (text.size() != 3) return false;

@@ -1,10 +1,9 @@
 #pragma once
 // The one math layer (STYLE.md rule 5): GLM (double precision) for transforms and
 // quaternions, Eigen for numerics. Conversions between the two live here.
+#include <array>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-
-#include <array>
 #include <string>
 
 #include "core/eigen.h"

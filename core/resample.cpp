@@ -26,7 +26,8 @@ Vec3 angles_at(const FrameImage& frames, int t, const RotationColumns& rc) {
     return {frames(t, rc.column[0]), frames(t, rc.column[1]), frames(t, rc.column[2])};
 }
 
-void interpolate_joint_rotation(const Motion& in, const Joint& joint, int i0, int i1, double a, int t_out, FrameImage& out) {
+void interpolate_joint_rotation(const Motion& in, const Joint& joint, int i0, int i1, double a, int t_out,
+                                FrameImage& out) {
     const RotationColumns rc = rotation_columns(joint);
     const Vec3 e0 = angles_at(in.frames, i0, rc), e1 = angles_at(in.frames, i1, rc);
     const Quat q = glm::slerp(euler_to_quat(joint.rotation_order, e0), euler_to_quat(joint.rotation_order, e1), a);

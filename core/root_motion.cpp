@@ -128,7 +128,8 @@ RootDeltas encode_root_motion(const Motion& motion) {
 namespace {
 
 // Writes one frame's local transform of the motion joint into its channels.
-void write_root_channels(Motion& motion, int joint, int frame, const JointTransform& local_transform_value, Vec3& angle_hint) {
+void write_root_channels(Motion& motion, int joint, int frame, const JointTransform& local_transform_value,
+                         Vec3& angle_hint) {
     const Joint& root = motion.skeleton.joints[joint];
     const Vec3& position = local_transform_value.position;
     const Quat local = glm::conjugate(root.axis) * local_transform_value.rotation * root.axis;
@@ -182,7 +183,8 @@ void decode_root_motion(const RootDeltas& deltas, Motion& motion) {
             heading += row[kYawRate] / motion.fps;
         }
         position += (row[kHeight] - glm::dot(position, u)) * u;
-        const Quat rotation = yaw_rotation(heading, up) * euler_to_quat(order, Vec3(row[kTiltX], row[kTiltY], row[kTiltZ]));
+        const Quat rotation =
+            yaw_rotation(heading, up) * euler_to_quat(order, Vec3(row[kTiltX], row[kTiltY], row[kTiltZ]));
         write_root_channels(motion, joint, t, relative_to(parent, {position, rotation}), angle_hint);
     }
 }

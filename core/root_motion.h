@@ -27,7 +27,7 @@ struct RootDeltas {
     // frames x kRootDeltaColumns. Row t's speeds and yaw rate step from frame t-1 to t;
     // row 0 repeats row 1 so every row is a valid sample (row 0 is not integrated).
     Eigen::Matrix<double, Eigen::Dynamic, kRootDeltaColumns, Eigen::RowMajor> values;
-    Vec3 start_position{0.0};  // root world position at frame 0
+    Vec3 start_position{0.0};    // root world position at frame 0
     double start_heading = 0.0;  // degrees, heading at frame 0
     double fps = 120.0;
 };

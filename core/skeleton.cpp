@@ -6,18 +6,13 @@
 namespace motex {
 
 const char* channel_name(ChannelType c) {
-    static const char* const names[] = {"Xposition", "Yposition", "Zposition",
-                                        "Xrotation", "Yrotation", "Zrotation"};
+    static const char* const names[] = {"Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"};
     return names[static_cast<int>(c)];
 }
 
-bool Joint::has_position_channels() const {
-    return std::any_of(channels.begin(), channels.end(), is_position);
-}
+bool Joint::has_position_channels() const { return std::any_of(channels.begin(), channels.end(), is_position); }
 
-bool Joint::has_rotation_channels() const {
-    return std::any_of(channels.begin(), channels.end(), is_rotation);
-}
+bool Joint::has_rotation_channels() const { return std::any_of(channels.begin(), channels.end(), is_rotation); }
 
 int Skeleton::animated_joint_count() const {
     return static_cast<int>(std::count_if(joints.begin(), joints.end(), [](const Joint& j) { return !j.is_end_site; }));

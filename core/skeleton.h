@@ -24,8 +24,8 @@ struct DofLimit {
 
 struct Joint {
     std::string name;
-    int parent = -1;          // index into Skeleton::joints, always smaller than this joint's
-    Vec3 offset{0.0};         // rest translation from the parent, in the motion's length unit
+    int parent = -1;                    // index into Skeleton::joints, always smaller than this joint's
+    Vec3 offset{0.0};                   // rest translation from the parent, in the motion's length unit
     std::vector<ChannelType> channels;  // the joint's columns of the frame image, in file order
     RotationOrder rotation_order;       // how the rotation channels compose (see math.h)
     int first_column = 0;               // column of channels[0] in the frame image

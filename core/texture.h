@@ -9,10 +9,10 @@
 // then every channel of the other joints in frame-image order. Rotation
 // columns are in degrees, continuous, and shifted by whole turns so each column's mean lies
 // in [-180, 180): the same pose reads the same in every clip of one skeleton.
-#include "core/eigen.h"
 #include <string>
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/provenance.h"

@@ -4,9 +4,8 @@
 // blobs are drawn into a small ground-aligned texture first, which the ground then samples:
 // under a CPU rasterizer a few hundred overlapping blended quads per frame at full screen
 // resolution and 4x MSAA were the most expensive pass of the view.
-#include <span>
-
 #include <glm/glm.hpp>
+#include <span>
 
 #include "core/error.h"
 #include "render/gl_handle.h"
@@ -21,7 +20,7 @@ struct StageStyle {
     glm::vec3 ground{0.160f, 0.164f, 0.172f};
     glm::vec3 minor_line{0.235f, 0.243f, 0.255f};
     glm::vec3 major_line{0.345f, 0.357f, 0.376f};
-    float ground_radius = 12.0f;  // metres from the camera target where the ground has faded out
+    float ground_radius = 12.0f;   // metres from the camera target where the ground has faded out
     float shadow_darkness = 0.7f;  // how dark a full shadow is, 0..1
 };
 
@@ -39,9 +38,9 @@ public:
     void draw_backdrop(const StageStyle& style);
     // Renders the blobs into the shadow texture (a texel per kShadowTexelMetres over their
     // bounds, at most kShadowTextureSide a side: a corner of the texture when the blobs cover
-    // little ground, so one skeleton's shadows shade a tenth of the texels; overlapping blobs multiply, so the shadow deepens where joints gather without
-    // going black). Call before the view's own drawing: it sets its own viewport, turns the
-    // scissor test off, and binds the draw framebuffer that was bound back.
+    // little ground, so one skeleton's shadows shade a tenth of the texels; overlapping blobs multiply, so the shadow
+    // deepens where joints gather without going black). Call before the view's own drawing: it sets its own viewport,
+    // turns the scissor test off, and binds the draw framebuffer that was bound back.
     void update_shadows(std::span<const ShadowBlob> blobs, const StageStyle& style);
     // Draws the ground around `center` (x/z of the camera target), darkened by the shadows of
     // the last update_shadows, blended over the backdrop, writing depth.

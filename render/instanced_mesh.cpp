@@ -44,8 +44,10 @@ void add_cap(MeshGeometry& g, float y, float radius, int segments, bool facing_u
     }
     for (int s = 0; s < segments; ++s) {
         const unsigned int a = center + 1 + unsigned(s);
-        if (facing_up) g.indices.insert(g.indices.end(), {center, a + 1, a});
-        else g.indices.insert(g.indices.end(), {center, a, a + 1});
+        if (facing_up)
+            g.indices.insert(g.indices.end(), {center, a + 1, a});
+        else
+            g.indices.insert(g.indices.end(), {center, a, a + 1});
     }
 }
 
@@ -79,7 +81,8 @@ MeshGeometry make_bone(int shoulder_rings, int segments) {
             const float phi = kTau * float(s) / float(segments);
             const glm::vec3 radial(std::cos(phi), 0.0f, std::sin(phi));
             // Surface of revolution (r(t) cos, t, r(t) sin): normal is (radial, -r'(t)).
-            g.vertices.push_back({radius * radial + glm::vec3(0.0f, t, 0.0f), glm::normalize(radial + glm::vec3(0.0f, -slope, 0.0f))});
+            g.vertices.push_back(
+                {radius * radial + glm::vec3(0.0f, t, 0.0f), glm::normalize(radial + glm::vec3(0.0f, -slope, 0.0f))});
         }
     }
     // Counter-clockwise seen from outside: here rings go up (+Y) where the sphere's go down.
@@ -103,26 +106,32 @@ InstancedMesh::InstancedMesh(const MeshGeometry& geometry)
       m_index_count(int(geometry.indices.size())) {
     glBindVertexArray(m_vertex_array.get());
     glBindBuffer(GL_ARRAY_BUFFER, m_vertex_buffer.get());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(geometry.vertices.size() * sizeof(MeshVertex)), geometry.vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(geometry.vertices.size() * sizeof(MeshVertex)), geometry.vertices.data(),
+                 GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, position)));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<void*>(offsetof(MeshVertex, position)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
 
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_index_buffer.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(geometry.indices.size() * sizeof(unsigned int)), geometry.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(geometry.indices.size() * sizeof(unsigned int)),
+                 geometry.indices.data(), GL_STATIC_DRAW);
 
     // Per-instance attributes: the model matrix as four columns (locations 2-5), colour at 6.
     glBindBuffer(GL_ARRAY_BUFFER, m_instance_buffer.get());
     for (int column = 0; column < 4; ++column) {
         const GLuint location = GLuint(2 + column);
         glEnableVertexAttribArray(location);
-        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, sizeof(MeshInstance),
-                              reinterpret_cast<void*>(offsetof(MeshInstance, model) + sizeof(glm::vec4) * size_t(column)));
+        glVertexAttribPointer(
+            location, 4, GL_FLOAT, GL_FALSE, sizeof(MeshInstance),
+            reinterpret_cast<void*>(offsetof(MeshInstance, model) + sizeof(glm::vec4) * size_t(column)));
         glVertexAttribDivisor(location, 1);
     }
     glEnableVertexAttribArray(6);
-    glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(MeshInstance), reinterpret_cast<void*>(offsetof(MeshInstance, color)));
+    glVertexAttribPointer(6, 3, GL_FLOAT, GL_FALSE, sizeof(MeshInstance),
+                          reinterpret_cast<void*>(offsetof(MeshInstance, color)));
     glVertexAttribDivisor(6, 1);
     glBindVertexArray(0);
 }

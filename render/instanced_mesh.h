@@ -1,10 +1,9 @@
 #pragma once
 // A lit triangle mesh drawn many times in one call, once per instance (model matrix +
 // colour): the bones and joint spheres of every skeleton on screen.
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "render/gl_handle.h"
 
@@ -37,7 +36,7 @@ struct MeshInstance {
 
 class InstancedMesh {
 public:
-    InstancedMesh() = default;  // move-only (it owns its GL objects)
+    InstancedMesh() = default;                             // move-only (it owns its GL objects)
     explicit InstancedMesh(const MeshGeometry& geometry);  // needs a current GL context
 
     // Draws every instance with the program in use (shaders/lit.vert's attribute layout), in

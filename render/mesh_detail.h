@@ -7,9 +7,8 @@
 // fraction. No GL here, so it is tested without a context.
 #include <array>
 #include <cmath>
-#include <numbers>
-
 #include <glm/glm.hpp>
+#include <numbers>
 
 namespace motex::render {
 
@@ -51,8 +50,8 @@ inline int detail_level(float radius_px) {
 // gets the finest level.
 inline float projected_radius_px(const glm::mat4& view_projection, float projection_y_scale, const glm::vec3& center,
                                  float radius, float viewport_height_px) {
-    const float w = view_projection[0][3] * center.x + view_projection[1][3] * center.y + view_projection[2][3] * center.z +
-                    view_projection[3][3];
+    const float w = view_projection[0][3] * center.x + view_projection[1][3] * center.y +
+                    view_projection[2][3] * center.z + view_projection[3][3];
     if (!(w > radius)) return 1e9f;
     return radius * projection_y_scale * 0.5f * viewport_height_px / (w - radius);
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace motex::render {
@@ -40,7 +39,8 @@ CameraMatrices OrbitCamera::matrices(float aspect) const {
     m.eye = eye();
     m.view = glm::lookAt(m.eye, target, glm::vec3(0.0f, 1.0f, 0.0f));
     const float near_plane = std::max(0.02f, distance * 0.01f);
-    m.projection = glm::perspective(glm::radians(fov_y_degrees), std::max(aspect, 1e-3f), near_plane, distance * 40.0f + 50.0f);
+    m.projection =
+        glm::perspective(glm::radians(fov_y_degrees), std::max(aspect, 1e-3f), near_plane, distance * 40.0f + 50.0f);
     m.view_projection = m.projection * m.view;
     return m;
 }

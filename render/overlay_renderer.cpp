@@ -85,7 +85,8 @@ Result<OverlayRenderer> OverlayRenderer::create() {
     // One GroundMark per instance: place (centre, axis), size (lengths, outline, shape), colour.
     renderer.m_mark_buffer = make_buffer();
     glBindBuffer(GL_ARRAY_BUFFER, renderer.m_mark_buffer.get());
-    const size_t offsets[] = {offsetof(GroundMark, center), offsetof(GroundMark, half_length), offsetof(GroundMark, color)};
+    const size_t offsets[] = {offsetof(GroundMark, center), offsetof(GroundMark, half_length),
+                              offsetof(GroundMark, color)};
     for (GLuint i = 0; i < 3; ++i) {
         glEnableVertexAttribArray(1 + i);
         glVertexAttribPointer(1 + i, 4, GL_FLOAT, GL_FALSE, sizeof(GroundMark), reinterpret_cast<void*>(offsets[i]));
@@ -105,7 +106,8 @@ void OverlayRenderer::draw_ground_marks(const CameraMatrices& camera, const Over
     m_ground.use();
     m_ground.set("u_view_projection", camera.view_projection);
     glBindVertexArray(m_ground_vertex_array.get());
-    upload_array_buffer(m_mark_buffer, m_mark_capacity, scene.ground_marks.data(), scene.ground_marks.size() * sizeof(GroundMark));
+    upload_array_buffer(m_mark_buffer, m_mark_capacity, scene.ground_marks.data(),
+                        scene.ground_marks.size() * sizeof(GroundMark));
     glDrawArraysInstanced(GL_TRIANGLES, 0, 6, GLsizei(scene.ground_marks.size()));
     glBindVertexArray(0);
     glDisable(GL_BLEND);

@@ -3,9 +3,8 @@
 // trails, stride flags) and flat shapes on the ground (footprints, stride lines). Colours are
 // sRGB with straight alpha. What to draw is plain data (OverlayScene) the app fills; this
 // class only turns it into GL draws.
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "core/error.h"
 #include "render/gl_handle.h"
@@ -85,8 +84,8 @@ private:
     GlVertexArray m_ground_vertex_array;
     GlBuffer m_quad_buffer;
     GlBuffer m_mark_buffer;
-    size_t m_ribbon_capacity = 0;  // bytes of m_ribbon_buffer
-    size_t m_mark_capacity = 0;    // bytes of m_mark_buffer
+    size_t m_ribbon_capacity = 0;   // bytes of m_ribbon_buffer
+    size_t m_mark_capacity = 0;     // bytes of m_mark_buffer
     std::vector<float> m_vertices;  // ribbon triangles, reused every frame
 };
 

@@ -77,8 +77,9 @@ Result<FramebufferSet> make_framebuffer_set(int width, int height, int samples, 
 
     const std::string errors = take_gl_errors(("creating " + what).c_str());
     if (multisampled_status != GL_FRAMEBUFFER_COMPLETE || resolved_status != GL_FRAMEBUFFER_COMPLETE || !errors.empty())
-        return make_error("", "expected a complete framebuffer of " + std::to_string(width) + "x" + std::to_string(height) +
-                                  " pixels for " + what + "; the driver refused it" + (errors.empty() ? "" : ": " + errors));
+        return make_error("", "expected a complete framebuffer of " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " pixels for " + what + "; the driver refused it" +
+                                  (errors.empty() ? "" : ": " + errors));
     return set;
 }
 
@@ -126,7 +127,8 @@ std::vector<std::uint8_t> OffscreenTarget::read_rgba8() {
     // GL's first row is the bottom one; images are stored top row first.
     std::vector<std::uint8_t> pixels(bottom_up.size());
     for (int y = 0; y < height; ++y)
-        std::memcpy(pixels.data() + size_t(y) * row_bytes, bottom_up.data() + size_t(height - 1 - y) * row_bytes, row_bytes);
+        std::memcpy(pixels.data() + size_t(y) * row_bytes, bottom_up.data() + size_t(height - 1 - y) * row_bytes,
+                    row_bytes);
     // Blending leaves partial alpha where ImGui drew; the picture itself is opaque.
     for (size_t i = 3; i < pixels.size(); i += 4) pixels[i] = 255;
     return pixels;

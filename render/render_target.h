@@ -3,11 +3,10 @@
 // (multisampled and resolved, or single-sampled and drawn straight into its texture) that is
 // read back as RGBA8 (screenshots, tests, benchmarks).
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/error.h"
 #include "render/gl_handle.h"
@@ -30,8 +29,8 @@ struct FramebufferSet {
     GlFramebuffer multisampled;  // empty with one sample
     GlRenderbuffer color;        // the multisampled colour; empty with one sample
     GlRenderbuffer depth;
-    GlFramebuffer resolved;      // the texture's
-    GlTexture texture;           // RGBA8
+    GlFramebuffer resolved;  // the texture's
+    GlTexture texture;       // RGBA8
 
     bool empty() const { return !resolved; }
     // The framebuffer a frame is drawn into.

@@ -10,8 +10,8 @@
 namespace motex::render {
 
 struct RenderQuality {
-    float scale = 1.0f;         // of the view's size in each direction
-    bool multisampled = true;   // with the view's MSAA samples, else one sample
+    float scale = 1.0f;        // of the view's size in each direction
+    bool multisampled = true;  // with the view's MSAA samples, else one sample
     auto operator<=>(const RenderQuality&) const = default;
     bool full() const { return scale == 1.0f && multisampled; }
 };

@@ -49,8 +49,8 @@ void SceneTarget::composite(const ViewRect& rect) const {
     glDisable(GL_SCISSOR_TEST);  // a blit is clipped by it
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m_set.resolved.get());
     const bool same_size = rect.width == m_set.width && rect.height == m_set.height;
-    glBlitFramebuffer(0, 0, m_set.width, m_set.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height, GL_COLOR_BUFFER_BIT,
-                      same_size ? GL_NEAREST : GL_LINEAR);
+    glBlitFramebuffer(0, 0, m_set.width, m_set.height, rect.x, rect.y, rect.x + rect.width, rect.y + rect.height,
+                      GL_COLOR_BUFFER_BIT, same_size ? GL_NEAREST : GL_LINEAR);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(draw_framebuffer));
 }
 

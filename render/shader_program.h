@@ -1,8 +1,7 @@
 #pragma once
 // A linked GLSL program built from two files of shaders/ (see shader_source.h).
-#include <string>
-
 #include <glm/glm.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "render/gl_handle.h"

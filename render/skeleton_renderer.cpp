@@ -20,11 +20,13 @@ glm::mat4 bone_matrix(const glm::vec3& from, const glm::vec3& to, float radius) 
     const glm::vec3 helper = std::abs(y.y) < 0.9f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
     const glm::vec3 x = glm::normalize(glm::cross(helper, y));
     const glm::vec3 z = glm::cross(x, y);  // x, y, z right-handed
-    return glm::mat4(glm::vec4(x * radius, 0.0f), glm::vec4(axis, 0.0f), glm::vec4(z * radius, 0.0f), glm::vec4(from, 1.0f));
+    return glm::mat4(glm::vec4(x * radius, 0.0f), glm::vec4(axis, 0.0f), glm::vec4(z * radius, 0.0f),
+                     glm::vec4(from, 1.0f));
 }
 
 glm::mat4 sphere_matrix(const glm::vec3& center, float radius) {
-    return glm::mat4(glm::vec4(radius, 0, 0, 0), glm::vec4(0, radius, 0, 0), glm::vec4(0, 0, radius, 0), glm::vec4(center, 1.0f));
+    return glm::mat4(glm::vec4(radius, 0, 0, 0), glm::vec4(0, radius, 0, 0), glm::vec4(0, 0, radius, 0),
+                     glm::vec4(center, 1.0f));
 }
 
 glm::vec3 srgb_to_linear(const glm::vec3& c) { return glm::pow(c, glm::vec3(2.2f)); }
@@ -70,8 +72,9 @@ void SkeletonRenderer::sort_by_detail(const std::vector<QueuedSolid>& queued, co
     const float height = float(viewport_height_px);
     for (const QueuedSolid& solid : queued) {
         // The end nearer the eye is the larger on screen.
-        const float radius_px = std::max(projected_radius_px(camera.view_projection, y_scale, solid.from, solid.radius, height),
-                                         projected_radius_px(camera.view_projection, y_scale, solid.to, solid.radius, height));
+        const float radius_px =
+            std::max(projected_radius_px(camera.view_projection, y_scale, solid.from, solid.radius, height),
+                     projected_radius_px(camera.view_projection, y_scale, solid.to, solid.radius, height));
         out[size_t(detail_level(radius_px))].push_back(solid.instance);
     }
 }

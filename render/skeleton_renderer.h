@@ -2,9 +2,8 @@
 // Draws poses of skeletons (render/world_frame.h) as lit, tapered bones from each joint to
 // its children and a sphere at every joint. The narrow interface of STYLE.md rule 12.
 #include <array>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "core/error.h"
 #include "render/instanced_mesh.h"
@@ -18,9 +17,9 @@ namespace motex::render {
 struct SkeletonStyle {
     glm::vec3 bone_color{0.95f, 0.52f, 0.16f};   // sRGB; a warm orange nothing else on screen uses
     glm::vec3 joint_color{0.93f, 0.90f, 0.84f};  // sRGB
-    float max_bone_radius = 0.042f;               // metres, at a bone's thickest point
-    float bone_radius_per_length = 0.14f;         // thinner for short bones (fingers, toes)
-    float joint_radius = 0.026f;                  // metres; end sites get 60% of it
+    float max_bone_radius = 0.042f;              // metres, at a bone's thickest point
+    float bone_radius_per_length = 0.14f;        // thinner for short bones (fingers, toes)
+    float joint_radius = 0.026f;                 // metres; end sites get 60% of it
 };
 
 // Where the key and fill lights come from, in the render world (towards the light, unit).
@@ -52,12 +51,12 @@ private:
     struct QueuedSolid {
         MeshInstance instance;
         glm::vec3 from;
-        glm::vec3 to;   // the same point for a sphere
-        float radius;       // metres
+        glm::vec3 to;  // the same point for a sphere
+        float radius;  // metres
     };
     using Levels = std::array<std::vector<MeshInstance>, kMeshDetails.size()>;
-    static void sort_by_detail(const std::vector<QueuedSolid>& queued, const CameraMatrices& camera, int viewport_height_px,
-                               Levels& out);
+    static void sort_by_detail(const std::vector<QueuedSolid>& queued, const CameraMatrices& camera,
+                               int viewport_height_px, Levels& out);
     long draw_levels(std::array<InstancedMesh, kMeshDetails.size()>& meshes, Levels& levels);
 
     ShaderProgram m_program;

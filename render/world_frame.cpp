@@ -15,8 +15,8 @@ WorldFrame world_frame_of(const Motion& motion) {
                       motion.up_axis == UpAxis::Z};
 }
 
-void pose_from_transforms(const Skeleton& skeleton, std::span<const JointTransform> transforms,
-                          const WorldFrame& frame, SkeletonPose& out) {
+void pose_from_transforms(const Skeleton& skeleton, std::span<const JointTransform> transforms, const WorldFrame& frame,
+                          SkeletonPose& out) {
     const size_t n = size_t(skeleton.joint_count());
     out.joints.resize(n);
     out.parents.resize(n);

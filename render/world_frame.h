@@ -1,10 +1,9 @@
 #pragma once
 // The render world: metres, Y up, right-handed. A motion's own unit and up axis are
 // converted here once, so everything downstream (grid, camera, shadow) is in metres.
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/fk.h"
 #include "core/motion.h"
@@ -33,8 +32,8 @@ struct SkeletonPose {
 
 // Fills `out` from FK transforms (core/fk.h) of `skeleton`; `transforms` must hold
 // skeleton.joint_count() entries. Reuses out's storage, so per-frame calls do not allocate.
-void pose_from_transforms(const Skeleton& skeleton, std::span<const JointTransform> transforms,
-                          const WorldFrame& frame, SkeletonPose& out);
+void pose_from_transforms(const Skeleton& skeleton, std::span<const JointTransform> transforms, const WorldFrame& frame,
+                          SkeletonPose& out);
 
 // Axis-aligned bounds of a set of poses in the render world.
 struct Bounds {

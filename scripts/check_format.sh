@@ -11,14 +11,18 @@ if [ -z "$clang_format" ]; then
     exit 2
 fi
 
-unformatted=()
-while IFS= read -r -d '' file; do
-    "$clang_format" --dry-run -Werror "$file" >/dev/null 2>&1 || unformatted+=("$file")
-done < <(git ls-files -z '*.cpp' '*.h')
-
-if [ "${#unformatted[@]}" -gt 0 ]; then
-    printf '%s\n' "${unformatted[@]}"
-    echo "check_format: ${#unformatted[@]} file(s) differ from .clang-format" >&2
+# One clang-format for all files (one process per file took minutes); each difference is
+# reported as "FILE:LINE:COL: error: code should be clang-formatted".
+report="$(git ls-files -z '*.cpp' '*.h' | xargs -0 "$clang_format" --dry-run -Werror 2>&1 || true)"
+unformatted="$(printf '%s\n' "$report" | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error: .*/\1/p' | sort -u)"
+if [ -n "$unformatted" ]; then
+    printf '%s\n' "$unformatted"
+    echo "check_format: $(printf '%s\n' "$unformatted" | wc -l) file(s) differ from .clang-format" >&2
+    exit 1
+fi
+if printf '%s\n' "$report" | grep -q .; then
+    printf '%s\n' "$report" >&2
+    echo "check_format: clang-format failed" >&2
     exit 1
 fi
 echo "check_format: every C++ file is formatted"

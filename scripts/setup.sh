@@ -14,7 +14,7 @@ packages=(
   libfast-float-dev libbenchmark-dev
   libgl-dev libgl1-mesa-dri xvfb xauth
   assimp-testmodels ccache fonts-dejavu-core
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev clang-format
 )
 
 as_root() {

@@ -43,6 +43,9 @@ build_and_test() {
 bash "$here/scripts/setup.sh" "$here/build"
 start_virtual_display
 
+phase "formatting"
+bash "$here/scripts/check_format.sh"
+
 phase "normal build and tests"
 build_and_test "$here/build"
 if [ -n "$mode" ]; then

@@ -20,8 +20,10 @@ std::string scratch_dir(const std::string& name) {
 std::string shell_quote(const std::string& s) {
     std::string out = "'";
     for (char c : s) {
-        if (c == '\'') out += "'\\''";
-        else out += c;
+        if (c == '\'')
+            out += "'\\''";
+        else
+            out += c;
     }
     return out + "'";
 }
@@ -47,7 +49,8 @@ CommandResult run_command(const std::string& command_line) {
     static int counter = 0;
     const std::string base = scratch_dir("cmd-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     const std::string out_path = base + "/stdout", err_path = base + "/stderr";
-    const std::string full = command_line + " >" + shell_quote(out_path) + " 2>" + shell_quote(err_path) + " </dev/null";
+    const std::string full =
+        command_line + " >" + shell_quote(out_path) + " 2>" + shell_quote(err_path) + " </dev/null";
     const int status = std::system(full.c_str());
     CommandResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -57,6 +60,8 @@ CommandResult run_command(const std::string& command_line) {
     return r;
 }
 
-CommandResult run_cli(const std::string& arguments) { return run_command(shell_quote(MOTEX_CLI_PATH) + " " + arguments); }
+CommandResult run_cli(const std::string& arguments) {
+    return run_command(shell_quote(MOTEX_CLI_PATH) + " " + arguments);
+}
 
 }  // namespace motex::test

@@ -29,7 +29,8 @@ struct RgbImage {
     int height = 0;
     std::vector<unsigned char> rgb;  // top row first
     std::array<int, 3> at(int x, int y) const {
-        const unsigned char* p = rgb.data() + (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
+        const unsigned char* p =
+            rgb.data() + (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
         return {p[0], p[1], p[2]};
     }
 };

@@ -1,7 +1,6 @@
 // The app's settings file (app/model/app_settings.h): round trip, the recent-files rules and
 // bad files, which must be errors naming the file and never a crash.
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 
@@ -39,12 +38,16 @@ class ScopedEnv {
 public:
     ScopedEnv(const char* name, const char* value) : m_name(name) {
         if (const char* old = std::getenv(name)) m_old = old;
-        if (value) setenv(name, value, 1);
-        else unsetenv(name);
+        if (value)
+            setenv(name, value, 1);
+        else
+            unsetenv(name);
     }
     ~ScopedEnv() {
-        if (m_old) setenv(m_name, m_old->c_str(), 1);
-        else unsetenv(m_name);
+        if (m_old)
+            setenv(m_name, m_old->c_str(), 1);
+        else
+            unsetenv(m_name);
     }
 
 private:
@@ -110,20 +113,22 @@ TEST_CASE("recent files: most recent first, no repeats, at most ten, missing fil
     std::filesystem::remove(files[11]);
     std::filesystem::remove(files[3]);
     drop_missing_recent_files(settings);
-    CHECK(names(settings.recent_files) ==
-          std::vector<std::string>{"clip10.bvh", "clip9.bvh", "clip8.bvh", "clip7.bvh", "clip6.bvh", "clip4.bvh", "clip2.bvh"});
+    CHECK(names(settings.recent_files) == std::vector<std::string>{"clip10.bvh", "clip9.bvh", "clip8.bvh", "clip7.bvh",
+                                                                   "clip6.bvh", "clip4.bvh", "clip2.bvh"});
 
     SECTION("a file listing more than ten, repeats and missing files loads cleaned") {
         std::string list;
         for (int i = 10; i >= 2; --i) list += "\"" + files[size_t(i)] + "\", ";
         list += "\"" + files[10] + "\", \"" + files[9] + "\", \"" + dir + "/gone.bvh\", \"" + files[2] + "\"";
         const std::string path = dir + "/settings.json";
-        REQUIRE(write_file_atomic(path, "{\"format\": \"motex-settings\", \"version\": 1, \"recent_files\": [" + list + "]}"));
+        REQUIRE(write_file_atomic(
+            path, "{\"format\": \"motex-settings\", \"version\": 1, \"recent_files\": [" + list + "]}"));
         Result<AppSettings> loaded = load_settings(path);
         REQUIRE(loaded);
         // Repeats keep their most recent place; clip3 is gone from disk, so is gone.bvh.
-        CHECK(names(loaded->recent_files) == std::vector<std::string>{"clip10.bvh", "clip9.bvh", "clip8.bvh", "clip7.bvh",
-                                                                      "clip6.bvh", "clip5.bvh", "clip4.bvh", "clip2.bvh"});
+        CHECK(names(loaded->recent_files) == std::vector<std::string>{"clip10.bvh", "clip9.bvh", "clip8.bvh",
+                                                                      "clip7.bvh", "clip6.bvh", "clip5.bvh",
+                                                                      "clip4.bvh", "clip2.bvh"});
     }
 }
 
@@ -170,8 +175,8 @@ TEST_CASE("bad settings files are errors naming the file and what was wrong", "[
           "expected recent_files[1] to be a string, got 3");
     CHECK(problem("{\"format\": \"motex-settings\", \"version\": 1, \"recent_files\": [\"\"]}").message ==
           "expected recent_files[0] to name a file, got \"\"");
-    CHECK(problem("{\"format\": \"motex-settings\", \"version\": 1, \"window\": {\"width\": 0, \"height\": 600}}").message ==
-          "expected window.width to be a whole number between 100 and 16384, got 0");
+    CHECK(problem("{\"format\": \"motex-settings\", \"version\": 1, \"window\": {\"width\": 0, \"height\": 600}}")
+              .message == "expected window.width to be a whole number between 100 and 16384, got 0");
     CHECK(problem("{\"format\": \"motex-settings\", \"version\": 1, \"window\": {\"width\": 1e12}}").message ==
           "expected window.width to be a whole number between 100 and 16384, got 1000000000000.0");
     CHECK(problem("{\"format\": \"motex-settings\", \"version\": 1, \"window\": {\"x\": 5}}").message ==
@@ -183,7 +188,8 @@ TEST_CASE("bad settings files are errors naming the file and what was wrong", "[
 
     SECTION("a bad file on disk is an error from load_settings too; a huge one is refused unread") {
         const std::string dir = scratch_dir("app-settings-bad");
-        REQUIRE(write_file_atomic(dir + "/settings.json", "{\"format\": \"motex-settings\", \"version\": 1, \"window\": 7}"));
+        REQUIRE(write_file_atomic(dir + "/settings.json",
+                                  "{\"format\": \"motex-settings\", \"version\": 1, \"window\": 7}"));
         Result<AppSettings> loaded = load_settings(dir + "/settings.json");
         REQUIRE_FALSE(loaded);
         CHECK(loaded.error().to_string() ==

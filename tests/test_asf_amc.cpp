@@ -1,6 +1,5 @@
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 
@@ -40,8 +39,8 @@ double max_matrix_difference(const Quat& a, const Quat& b) {
 }
 
 void check_vec(const Vec3& got, const Vec3& expected, double margin = 1e-9) {
-    INFO("got (" << got.x << ", " << got.y << ", " << got.z << ") expected (" << expected.x << ", " << expected.y << ", "
-                 << expected.z << ")");
+    INFO("got (" << got.x << ", " << got.y << ", " << got.z << ") expected (" << expected.x << ", " << expected.y
+                 << ", " << expected.z << ")");
     CHECK(glm::length(got - expected) < margin);
 }
 
@@ -51,10 +50,10 @@ std::string error_of(const Result<T>& r) {
 }
 
 // REQUIRE(r.ok()) that shows the error when it fails.
-#define REQUIRE_OK(r)             \
-    do {                          \
-        INFO(error_of(r));        \
-        REQUIRE((r).ok());        \
+#define REQUIRE_OK(r)      \
+    do {                   \
+        INFO(error_of(r)); \
+        REQUIRE((r).ok()); \
     } while (false)
 
 // Diagonal of the box holding every joint at every frame.
@@ -72,16 +71,36 @@ double clip_size(const PoseTrack& track) {
 // BVH joint sits at the start of the ASF bone of the same rotation.
 const std::map<std::string, std::string> kAsfToBvh = {
     {"root", "Hips"},
-    {"lhipjoint", "LHipJoint"},      {"lfemur", "LeftUpLeg"},     {"ltibia", "LeftLeg"},
-    {"lfoot", "LeftFoot"},           {"ltoes", "LeftToeBase"},    {"rhipjoint", "RHipJoint"},
-    {"rfemur", "RightUpLeg"},        {"rtibia", "RightLeg"},      {"rfoot", "RightFoot"},
-    {"rtoes", "RightToeBase"},       {"lowerback", "LowerBack"},  {"upperback", "Spine"},
-    {"thorax", "Spine1"},            {"lowerneck", "Neck"},       {"upperneck", "Neck1"},
-    {"head", "Head"},                {"lclavicle", "LeftShoulder"}, {"lhumerus", "LeftArm"},
-    {"lradius", "LeftForeArm"},      {"lwrist", "LeftHand"},      {"lhand", "LeftFingerBase"},
-    {"lfingers", "LeftHandIndex1"},  {"lthumb", "LThumb"},        {"rclavicle", "RightShoulder"},
-    {"rhumerus", "RightArm"},        {"rradius", "RightForeArm"}, {"rwrist", "RightHand"},
-    {"rhand", "RightFingerBase"},    {"rfingers", "RightHandIndex1"}, {"rthumb", "RThumb"},
+    {"lhipjoint", "LHipJoint"},
+    {"lfemur", "LeftUpLeg"},
+    {"ltibia", "LeftLeg"},
+    {"lfoot", "LeftFoot"},
+    {"ltoes", "LeftToeBase"},
+    {"rhipjoint", "RHipJoint"},
+    {"rfemur", "RightUpLeg"},
+    {"rtibia", "RightLeg"},
+    {"rfoot", "RightFoot"},
+    {"rtoes", "RightToeBase"},
+    {"lowerback", "LowerBack"},
+    {"upperback", "Spine"},
+    {"thorax", "Spine1"},
+    {"lowerneck", "Neck"},
+    {"upperneck", "Neck1"},
+    {"head", "Head"},
+    {"lclavicle", "LeftShoulder"},
+    {"lhumerus", "LeftArm"},
+    {"lradius", "LeftForeArm"},
+    {"lwrist", "LeftHand"},
+    {"lhand", "LeftFingerBase"},
+    {"lfingers", "LeftHandIndex1"},
+    {"lthumb", "LThumb"},
+    {"rclavicle", "RightShoulder"},
+    {"rhumerus", "RightArm"},
+    {"rradius", "RightForeArm"},
+    {"rwrist", "RightHand"},
+    {"rhand", "RightFingerBase"},
+    {"rfingers", "RightHandIndex1"},
+    {"rthumb", "RThumb"},
 };
 
 struct AmcClip {
@@ -132,9 +151,9 @@ TEST_CASE("a hand-made ASF maps bones to joints at their start", "[asf]") {
     CHECK(s.joints[3].name == "shin_end");
     CHECK(s.joints[3].is_end_site);
     CHECK(s.joints[3].parent == 2);
-    check_vec(s.joints[1].offset, Vec3(0.0));               // root position
-    check_vec(s.joints[2].offset, Vec3(0.0, -2.0, 0.0));    // thigh direction * length
-    check_vec(s.joints[3].offset, Vec3(0.0, 0.0, 3.0));     // shin direction * length
+    check_vec(s.joints[1].offset, Vec3(0.0));             // root position
+    check_vec(s.joints[2].offset, Vec3(0.0, -2.0, 0.0));  // thigh direction * length
+    check_vec(s.joints[3].offset, Vec3(0.0, 0.0, 3.0));   // shin direction * length
     CHECK(s.channel_count() == 10);
     CHECK(s.joints[0].rotation_order.name() == "ZYX");
     CHECK(s.joints[2].rotation_order.name() == "ZYX");
@@ -254,8 +273,10 @@ TEST_CASE("07_05-walk.amc frame 1 holds the file's values", "[amc]") {
 }
 
 TEST_CASE("the roboschool 02_01 (CRLF) equals mocapPlayer's LF copy on 12.asf", "[amc]") {
-    Result<Motion> crlf = load_amc(mocap("cmu-amc/mocap-roboschool-demo/02_01.amc"), mocap("cmu-amc/mocap-roboschool-demo/12.asf"));
-    Result<Motion> lf = load_amc(mocap("cmu-amc/mocapPlayer/02_01_walk.amc"), mocap("cmu-amc/mocap-roboschool-demo/12.asf"));
+    Result<Motion> crlf =
+        load_amc(mocap("cmu-amc/mocap-roboschool-demo/02_01.amc"), mocap("cmu-amc/mocap-roboschool-demo/12.asf"));
+    Result<Motion> lf =
+        load_amc(mocap("cmu-amc/mocapPlayer/02_01_walk.amc"), mocap("cmu-amc/mocap-roboschool-demo/12.asf"));
     REQUIRE_OK(crlf);
     REQUIRE_OK(lf);
     CHECK(crlf->frames == lf->frames);
@@ -264,7 +285,8 @@ TEST_CASE("the roboschool 02_01 (CRLF) equals mocapPlayer's LF copy on 12.asf", 
 }
 
 TEST_CASE("07_05 AMC on 07-walk.asf agrees with the cgspeed 07_05.bvh", "[amc][bvh]") {
-    Result<Motion> amc = load_amc(mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), mocap("cmu-amc/mocapPlayer/07-walk.asf"));
+    Result<Motion> amc =
+        load_amc(mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), mocap("cmu-amc/mocapPlayer/07-walk.asf"));
     REQUIRE_OK(amc);
     Result<Motion> bvh = load_bvh(mocap("cmu-bvh/motion-viewer/07_05.bvh"));
     REQUIRE_OK(bvh);
@@ -280,9 +302,9 @@ TEST_CASE("07_05 AMC on 07-walk.asf agrees with the cgspeed 07_05.bvh", "[amc][b
     }
     CHECK(rotating.size() == 29);  // 28 bones + root
 
-    const char* legs[][2] = {{"root", "Hips"},         {"lfemur", "LeftUpLeg"},   {"ltibia", "LeftLeg"},
-                             {"lfoot", "LeftFoot"},    {"ltoes", "LeftToeBase"},  {"rfemur", "RightUpLeg"},
-                             {"rtibia", "RightLeg"},   {"rfoot", "RightFoot"},    {"rtoes", "RightToeBase"}};
+    const char* legs[][2] = {{"root", "Hips"},       {"lfemur", "LeftUpLeg"},  {"ltibia", "LeftLeg"},
+                             {"lfoot", "LeftFoot"},  {"ltoes", "LeftToeBase"}, {"rfemur", "RightUpLeg"},
+                             {"rtibia", "RightLeg"}, {"rfoot", "RightFoot"},   {"rtoes", "RightToeBase"}};
     std::vector<std::pair<int, int>> leg_joints;
     for (const auto& pair : legs) leg_joints.emplace_back(index_of(as, pair[0]), index_of(bs, pair[1]));
 
@@ -299,9 +321,11 @@ TEST_CASE("07_05 AMC on 07-walk.asf agrees with the cgspeed 07_05.bvh", "[amc][b
             worst_rotation = std::max(worst_rotation, max_matrix_difference(qa, qb));
         }
         for (const auto& [a, b] : leg_joints)
-            worst_position = std::max(worst_position, glm::length(asf_pose.at(t, a).position - bvh_pose.at(t + 1, b).position));
+            worst_position =
+                std::max(worst_position, glm::length(asf_pose.at(t, a).position - bvh_pose.at(t + 1, b).position));
     }
-    INFO("worst rotation-matrix entry difference " << worst_rotation << ", worst leg position difference " << worst_position);
+    INFO("worst rotation-matrix entry difference " << worst_rotation << ", worst leg position difference "
+                                                   << worst_position);
     CHECK(worst_rotation < 1e-4);
     CHECK(worst_position < 1e-3);
 }
@@ -315,8 +339,9 @@ TEST_CASE("baking joint axes keeps FK of 07_05 and 131_04", "[bake]") {
     };
     // 131_04's rthumb rz itself flips by about 180 degrees between frames 142 and 143 (and
     // twice more) in the AMC, so its baked angles step up to 177 degrees there.
-    const BakeClip clips[] = {{"cmu-amc/mocapPlayer/07_05-walk.amc", "cmu-amc/mocapPlayer/07-walk.asf", 517, 45.0},
-                              {"cmu-amc/mocapPlayer/131_04-dance.amc", "cmu-amc/mocapPlayer/131-dance.asf", 1086, 180.0}};
+    const BakeClip clips[] = {
+        {"cmu-amc/mocapPlayer/07_05-walk.amc", "cmu-amc/mocapPlayer/07-walk.asf", 517, 45.0},
+        {"cmu-amc/mocapPlayer/131_04-dance.amc", "cmu-amc/mocapPlayer/131-dance.asf", 1086, 180.0}};
     for (const BakeClip& clip : clips) {
         INFO(clip.amc);
         Result<Motion> m = load_amc(mocap(clip.amc), mocap(clip.asf));
@@ -350,7 +375,8 @@ TEST_CASE("baking joint axes keeps FK of 07_05 and 131_04", "[bake]") {
         for (int t = 0; t < before.frame_count(); ++t)
             for (int j = 0; j < before.joint_count(); ++j) {
                 worst = std::max(worst, glm::length(before.at(t, j).position - after.at(t, j).position));
-                worst_rotation = std::max(worst_rotation, max_matrix_difference(before.at(t, j).rotation, after.at(t, j).rotation));
+                worst_rotation =
+                    std::max(worst_rotation, max_matrix_difference(before.at(t, j).rotation, after.at(t, j).rotation));
             }
         INFO("clip size " << size << ", worst position difference " << worst << ", worst rotation " << worst_rotation);
         CHECK(size > 10.0);
@@ -360,8 +386,10 @@ TEST_CASE("baking joint axes keeps FK of 07_05 and 131_04", "[bake]") {
         // no column jumps by a full turn (07_05's largest step is about 40 degrees).
         double worst_step = 0.0;
         for (int c = 0; c < baked.channel_count(); ++c)
-            if (is_rotation(baked.column(c).channel) && !is_identity_rotation(m->skeleton.joints[baked.column(c).joint].axis))
-                for (int t = 1; t < baked.frame_count(); ++t) worst_step = std::max(worst_step, std::abs(baked.frames(t, c) - baked.frames(t - 1, c)));
+            if (is_rotation(baked.column(c).channel) &&
+                !is_identity_rotation(m->skeleton.joints[baked.column(c).joint].axis))
+                for (int t = 1; t < baked.frame_count(); ++t)
+                    worst_step = std::max(worst_step, std::abs(baked.frames(t, c) - baked.frames(t - 1, c)));
         INFO("worst baked step " << worst_step);
         CHECK(worst_step < clip.max_step);
     }
@@ -391,7 +419,10 @@ TEST_CASE("invalid ASF input is an error with line and column", "[asf][invalid]"
         CHECK(r.error().message.find("empty") != std::string::npos);
     }
     SECTION("binary junk") {
-        const std::string junk("\x7f" "ELF\x02\x01\x01\x00\x00junk", 13);
+        const std::string junk(
+            "\x7f"
+            "ELF\x02\x01\x01\x00\x00junk",
+            13);
         Result<AsfSkeleton> r = parse_asf(junk, "b.asf");
         REQUIRE_FALSE(r.ok());
         CHECK(r.error().line == 1);
@@ -416,7 +447,8 @@ TEST_CASE("invalid ASF input is an error with line and column", "[asf][invalid]"
         CHECK(r.error().message.find("'l'") != std::string::npos);
     }
     SECTION("fewer limits than dofs") {
-        Result<AsfSkeleton> r = parse_asf(":bonedata\n  begin\n    name a\n    dof rx ry\n    limits (-1 1)\n  end\n", "m.asf");
+        Result<AsfSkeleton> r =
+            parse_asf(":bonedata\n  begin\n    name a\n    dof rx ry\n    limits (-1 1)\n  end\n", "m.asf");
         REQUIRE_FALSE(r.ok());
         CHECK(error_of(r) == "m.asf:6:3: error: expected 4 limit values for the 2 dofs of bone 'a', found 'end'");
     }
@@ -487,9 +519,7 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
         CHECK(r->frame_count() == 2);
         CHECK(r->frames(1, 7) == 8.0);
     }
-    SECTION("empty") {
-        CHECK(error_of(tiny_amc("")) == "t.amc: error: expected AMC frames, the file is empty");
-    }
+    SECTION("empty") { CHECK(error_of(tiny_amc("")) == "t.amc: error: expected AMC frames, the file is empty"); }
     SECTION("a header without frames") {
         Result<Motion> r = tiny_amc(header);
         REQUIRE_FALSE(r.ok());
@@ -503,30 +533,35 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
         CHECK(r.error().column == 6);
     }
     SECTION("an unknown bone") {
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\nlfemur 7 8 9\n")) ==
-              "t.amc:5:1: error: expected a bone of the ASF skeleton, found 'lfemur' (does the AMC belong to this ASF?)");
+        CHECK(
+            error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\nlfemur 7 8 9\n")) ==
+            "t.amc:5:1: error: expected a bone of the ASF skeleton, found 'lfemur' (does the AMC belong to this ASF?)");
     }
     SECTION("too few values") {
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7\n")) == "t.amc:5:4: error: expected 2 values for bone 'a', found 1");
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7\n")) ==
+              "t.amc:5:4: error: expected 2 values for bone 'a', found 1");
     }
     SECTION("too many values") {
         CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8 9\n")) ==
               "t.amc:5:7: error: expected 2 values for bone 'a', found more: '9'");
     }
     SECTION("a garbage number") {
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8x\n")) == "t.amc:5:5: error: expected a number for bone 'a', found '8x'");
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8x\n")) ==
+              "t.amc:5:5: error: expected a number for bone 'a', found '8x'");
     }
     SECTION("a missing bone") {
         CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8\n2\nroot 1 2 3 4 5 6\n3\n")) ==
               "t.amc:8:1: error: expected a line for bone 'a' in frame 2");
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\n")) == "t.amc:5:1: error: expected a line for bone 'a' in frame 1");
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\n")) ==
+              "t.amc:5:1: error: expected a line for bone 'a' in frame 1");
     }
     SECTION("a bone twice in a frame") {
         CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8\na 7 8\n")) ==
               "t.amc:6:1: error: expected each bone once per frame, found 'a' twice in frame 1");
     }
     SECTION("values before the first frame number") {
-        CHECK(error_of(tiny_amc(header + "root 1 2 3 4 5 6\n")) == "t.amc:3:1: error: expected a frame number, found 'root'");
+        CHECK(error_of(tiny_amc(header + "root 1 2 3 4 5 6\n")) ==
+              "t.amc:3:1: error: expected a frame number, found 'root'");
     }
     SECTION("frame numbers out of sequence are a warning; frames stay in file order") {
         Result<Motion> r = tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8\n3\nroot 1 2 3 4 5 6\na 9 8\n");
@@ -534,7 +569,9 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
         CHECK(r->frame_count() == 2);
         CHECK(r->frames(1, 6) == 9.0);
         REQUIRE(r->warnings.size() == 1);
-        CHECK(r->warnings[0] == "t.amc:6:1: frame numbers are out of sequence at 1 place(s) (first: expected 2, found 3); frames are kept in file order");
+        CHECK(r->warnings[0] ==
+              "t.amc:6:1: frame numbers are out of sequence at 1 place(s) (first: expected 2, found 3); frames are "
+              "kept in file order");
     }
     SECTION("an AMC of another skeleton") {
         Result<Motion> r = load_amc(mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), data("asf/tiny.asf"));
@@ -594,7 +631,8 @@ TEST_CASE("load_motion finds an AMC's skeleton beside it: the only .asf, or its 
         const std::string amc = mocap(std::string("cmu-amc/mocapPlayer/") + take);
         Result<Motion> found = load_motion(amc);
         REQUIRE_OK(found);
-        const AmcClip& clip = *std::find_if(std::begin(kClips), std::end(kClips), [&](const AmcClip& c) { return mocap(c.amc) == amc; });
+        const AmcClip& clip =
+            *std::find_if(std::begin(kClips), std::end(kClips), [&](const AmcClip& c) { return mocap(c.amc) == amc; });
         Result<Motion> named = load_amc(amc, mocap(clip.asf));
         REQUIRE_OK(named);
         CHECK(found->frame_count() == clip.frames);
@@ -604,7 +642,8 @@ TEST_CASE("load_motion finds an AMC's skeleton beside it: the only .asf, or its 
     // Subject 02 has no skeleton there: the error names the take's subject and the candidates.
     Result<Motion> orphan = load_motion(mocap("cmu-amc/mocapPlayer/02_01_walk.amc"));
     REQUIRE_FALSE(orphan.ok());
-    CHECK_THAT(orphan.error().message, Catch::Contains("subject '02'") && Catch::Contains("07-walk.asf, 09-run.asf, 131-dance.asf"));
+    CHECK_THAT(orphan.error().message,
+               Catch::Contains("subject '02'") && Catch::Contains("07-walk.asf, 09-run.asf, 131-dance.asf"));
     // The roboschool folder's one .asf (12.asf) serves its 02_01 whatever its name.
     CHECK(load_motion(mocap("cmu-amc/mocap-roboschool-demo/02_01.amc")).ok());
 }

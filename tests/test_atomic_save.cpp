@@ -1,14 +1,13 @@
 // No lost work: a writer SIGKILLed at random moments in the middle of many saves always
 // leaves the target as the old or the new complete file, and the temp files killed writers
 // leave behind are cleaned up by the next save (core/io/atomic_file.h).
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -90,9 +89,9 @@ struct KillTally {
     int killed_by_signal = 0;
     int was_a = 0;
     int was_b = 0;
-    int torn = 0;            // neither A nor B: lost work
+    int torn = 0;  // neither A nor B: lost work
     int parse_failures = 0;
-    int mid_save = 0;        // kills that caught a save between mkstemp and rename
+    int mid_save = 0;  // kills that caught a save between mkstemp and rename
     int most_temps = 0;
 };
 
@@ -113,9 +112,12 @@ KillTally kill_many_saves(const std::string& target, const std::string& a_source
         tally.killed_by_signal += reap_killed(victim) && ready ? 1 : 0;
         ++tally.kills;
         const std::string bytes = read_file(target);
-        if (bytes == a_bytes) ++tally.was_a;
-        else if (bytes == b_bytes) ++tally.was_b;
-        else ++tally.torn;
+        if (bytes == a_bytes)
+            ++tally.was_a;
+        else if (bytes == b_bytes)
+            ++tally.was_b;
+        else
+            ++tally.torn;
         const int temps = temp_files_of(target);
         tally.mid_save += temps > 0 ? 1 : 0;
         tally.most_temps = std::max(tally.most_temps, temps);
@@ -212,9 +214,9 @@ TEST_CASE("the next save removes temp files of dead writers and keeps those of l
     ::close(once.out);
     CHECK(read_file(target) == read_file(dir + "/source.bvh"));
     CHECK_FALSE(fs::exists(dead));
-    CHECK(fs::exists(live));       // its writer may still be writing it
-    CHECK(fs::exists(other));      // another file's temp: that file's next save cleans it
-    CHECK(fs::exists(not_ours));   // not a name we make
+    CHECK(fs::exists(live));      // its writer may still be writing it
+    CHECK(fs::exists(other));     // another file's temp: that file's next save cleans it
+    CHECK(fs::exists(not_ours));  // not a name we make
 }
 
 TEST_CASE("a save that cannot happen fails with the path and leaves the old file and no temp", "[atomic][invalid]") {

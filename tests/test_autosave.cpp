@@ -1,6 +1,5 @@
 // Autosave of the app's editing model (app/model/autosave): its interval and its removal on save.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 
 #include "app/model/autosave.h"

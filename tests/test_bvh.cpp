@@ -1,6 +1,5 @@
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -87,26 +86,26 @@ RotationOrder order(const char* name) {
 
 // A 2-joint hierarchy with 9 channels; the error tests edit single lines of it.
 const std::vector<std::string> kSmall = {
-    "HIERARCHY",                                                                  // 1
-    "ROOT Hips",                                                                  // 2
-    "{",                                                                          // 3
-    "\tOFFSET 0 0 0",                                                             // 4
+    "HIERARCHY",                                                                 // 1
+    "ROOT Hips",                                                                 // 2
+    "{",                                                                         // 3
+    "\tOFFSET 0 0 0",                                                            // 4
     "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",  // 5
-    "\tJOINT Chest",                                                              // 6
-    "\t{",                                                                        // 7
-    "\t\tOFFSET 0 10 0",                                                          // 8
+    "\tJOINT Chest",                                                             // 6
+    "\t{",                                                                       // 7
+    "\t\tOFFSET 0 10 0",                                                         // 8
     "\t\tCHANNELS 3 Zrotation Xrotation Yrotation",                              // 9
-    "\t\tEnd Site",                                                               // 10
-    "\t\t{",                                                                      // 11
-    "\t\t\tOFFSET 0 5 0",                                                         // 12
-    "\t\t}",                                                                      // 13
-    "\t}",                                                                        // 14
-    "}",                                                                          // 15
-    "MOTION",                                                                     // 16
-    "Frames: 2",                                                                  // 17
-    "Frame Time: 0.01",                                                           // 18
-    "1 2 3 0 0 0 10 20 30",                                                       // 19
-    "4 5 6 0 0 0 10 20 30",                                                       // 20
+    "\t\tEnd Site",                                                              // 10
+    "\t\t{",                                                                     // 11
+    "\t\t\tOFFSET 0 5 0",                                                        // 12
+    "\t\t}",                                                                     // 13
+    "\t}",                                                                       // 14
+    "}",                                                                         // 15
+    "MOTION",                                                                    // 16
+    "Frames: 2",                                                                 // 17
+    "Frame Time: 0.01",                                                          // 18
+    "1 2 3 0 0 0 10 20 30",                                                      // 19
+    "4 5 6 0 0 0 10 20 30",                                                      // 20
 };
 
 std::string small_with(int line, const std::string& replacement) {
@@ -132,7 +131,7 @@ void check_error(const Error& e, int line, int column, const std::string& messag
 struct RealFile {
     const char* path;  // under shared/mocap, or absolute
     int frames;
-    int joints;     // ROOT + JOINT
+    int joints;  // ROOT + JOINT
     int end_sites;
     int channels;
     double frame_time;
@@ -312,14 +311,16 @@ TEST_CASE("dialects: YXZ, 6 channels on every joint, exponents, CRLF", "[bvh][re
 }
 
 TEST_CASE("every imported rotation column is unwrapped", "[bvh][real]") {
-    for (const char* path : {"bvh-dialects/assimp/Boxing_Toes.bvh", "cmu-bvh/bvh11/131_01.bvh", "bvh-dialects/bvh-matlab/louise.bvh"}) {
+    for (const char* path :
+         {"bvh-dialects/assimp/Boxing_Toes.bvh", "cmu-bvh/bvh11/131_01.bvh", "bvh-dialects/bvh-matlab/louise.bvh"}) {
         INFO(path);
         const Motion m = load_ok(test::mocap(path));
         const std::vector<ColumnInfo> columns = m.columns();
         double worst = 0.0;
         for (int c = 0; c < m.channel_count(); ++c) {
             if (!is_rotation(columns[c].channel)) continue;
-            for (int t = 1; t < m.frame_count(); ++t) worst = std::max(worst, std::abs(m.frames(t, c) - m.frames(t - 1, c)));
+            for (int t = 1; t < m.frame_count(); ++t)
+                worst = std::max(worst, std::abs(m.frames(t, c) - m.frames(t - 1, c)));
         }
         CHECK(worst <= 180.0);
     }
@@ -400,25 +401,31 @@ TEST_CASE("bad BVH input gives errors with line and column", "[bvh][errors]") {
     check_error(parse_error(small_without(15)), 15, 1, "expected '}' to close joint 'Hips', found 'MOTION'");
     check_error(parse_error(small_with(9, "\t\tCHANNEL 3 Zrotation Xrotation Yrotation")), 9, 3,
                 "expected OFFSET, CHANNELS, JOINT, End Site or '}', found 'CHANNEL'");
-    check_error(parse_error(small_with(5, "\tCHANNELS 7 Xposition Yposition Zposition Zrotation Xrotation Yrotation Xrotation")), 5,
-                11, "expected 0 to 6 channels, found 7");
+    check_error(parse_error(small_with(
+                    5, "\tCHANNELS 7 Xposition Yposition Zposition Zrotation Xrotation Yrotation Xrotation")),
+                5, 11, "expected 0 to 6 channels, found 7");
     check_error(parse_error(small_with(9, "\t\tCHANNELS 3 Zrotation Xrotation Zrotation")), 9, 34,
                 "expected distinct channels, found 'Zrotation' twice in 'Chest'");
     check_error(parse_error(small_with(9, "\t\tCHANNELS 3 Zrotation Xrotation Wrotation")), 9, 34,
-                "expected a channel name (Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation), found 'Wrotation'");
+                "expected a channel name (Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation), found "
+                "'Wrotation'");
     check_error(parse_error(small_with(17, "Frames: 1000000000000")), 17, 9,
                 "expected a frame count the data can hold, found 1000000000000 frames but the file holds 2 rows");
     check_error(parse_error(small_with(17, "Frames: -3")), 17, 9, "expected a frame count, found '-3'");
     check_error(parse_error(small_without(18)), 18, 1, "expected 'Frame Time:', found '1'");
     check_error(parse_error(small_with(18, "Frame Time: 0")), 18, 13, "expected a positive frame time, found '0'");
     check_error(parse_error(small_with(18, "Frame Time: nan")), 18, 13, "expected a positive frame time, found 'nan'");
-    check_error(parse_error(small_with(18, "Frame Time: 1e-320")), 18, 13, "expected a positive frame time, found '1e-320'");
+    check_error(parse_error(small_with(18, "Frame Time: 1e-320")), 18, 13,
+                "expected a positive frame time, found '1e-320'");
     check_error(parse_error(small_with(20, "4 5 6 0 0 0 10 20")), 20, 18, "expected 9 values in frame 2, found 8");
-    check_error(parse_error(small_with(20, "4 5 6 0 0 0 10 20 30 40 50")), 20, 22, "expected 9 values in frame 2, found 11");
+    check_error(parse_error(small_with(20, "4 5 6 0 0 0 10 20 30 40 50")), 20, 22,
+                "expected 9 values in frame 2, found 11");
     check_error(parse_error(small_with(19, "1 2 3 0 0 0 10 2O 30")), 19, 16, "expected a number, found '2O'");
-    check_error(parse_error(small_with(6, "\tJOINT Hips")), 6, 8, "expected a unique joint name, found 'Hips' a second time");
+    check_error(parse_error(small_with(6, "\tJOINT Hips")), 6, 8,
+                "expected a unique joint name, found 'Hips' a second time");
     check_error(parse_error(small_with(6, "\tJOINT")), 6, 7, "expected a joint name after JOINT");
-    check_error(parse_error(small_with(12, "\t\t\tCHANNELS 0")), 12, 4, "expected OFFSET in the End Site of 'Chest', found 'CHANNELS'");
+    check_error(parse_error(small_with(12, "\t\t\tCHANNELS 0")), 12, 4,
+                "expected OFFSET in the End Site of 'Chest', found 'CHANNELS'");
     check_error(parse_error(small_with(10, "\t\tEnd Sight")), 10, 7, "expected 'Site' after End, found 'Sight'");
     check_error(parse_error(small_with(2, "ROOT  ")), 2, 7, "expected a joint name after ROOT");
     check_error(parse_error(small_with(4, "\tOFFSET 0 0")), 5, 2, "expected a number, found 'CHANNELS'");
@@ -428,7 +435,10 @@ TEST_CASE("bad BVH input gives errors with line and column", "[bvh][errors]") {
 TEST_CASE("bad BVH input: empty, binary, truncated, hierarchy only", "[bvh][errors]") {
     check_error(parse_error(""), 1, 1, "expected HIERARCHY, found end of file");
     check_error(parse_error(" \r\n\t\n"), 3, 1, "expected HIERARCHY, found end of file");
-    check_error(parse_error(std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0", 12)), 1, 1, "expected HIERARCHY, found '\\x7fELF\\x02\\x01\\x01\\x00\\x00\\x00\\x00\\x00'");
+    check_error(parse_error(std::string("\x7f"
+                                        "ELF\x02\x01\x01\0\0\0\0",
+                                        12)),
+                1, 1, "expected HIERARCHY, found '\\x7fELF\\x02\\x01\\x01\\x00\\x00\\x00\\x00\\x00'");
     std::vector<std::string> hierarchy_only(kSmall.begin(), kSmall.begin() + 15);
     check_error(parse_error(join_lines(hierarchy_only)), 16, 1, "expected ROOT or MOTION, found end of file");
     std::vector<std::string> no_time(kSmall.begin(), kSmall.begin() + 17);
@@ -436,7 +446,8 @@ TEST_CASE("bad BVH input: empty, binary, truncated, hierarchy only", "[bvh][erro
     check_error(parse_error("HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 1\n"), 2, 1, "expected ROOT before MOTION");
     // Frames: says data follows, but nothing does.
     std::vector<std::string> no_rows(kSmall.begin(), kSmall.begin() + 18);
-    check_error(parse_error(join_lines(no_rows)), 17, 9, "expected a frame count the data can hold, found 2 frames but the file holds 0 rows");
+    check_error(parse_error(join_lines(no_rows)), 17, 9,
+                "expected a frame count the data can hold, found 2 frames but the file holds 0 rows");
 }
 
 TEST_CASE("a truncated real file names the frame and the count", "[bvh][errors]") {
@@ -498,10 +509,11 @@ TEST_CASE("FK on 07_05 frame 0 (the T-pose) matches a hand sum of offsets", "[bv
     // LeftUpLeg offset + Rz(-21) * (LeftLeg offset + LeftFoot offset).
     const double c = std::cos(21.0 * kPi / 180.0), s = std::sin(21.0 * kPi / 180.0);
     const double lx = 2.36836 + 2.53268, ly = -6.50702 - 6.95849;
-    const Vec3 left_foot(7.4659 + 1.85590 + (lx * c + ly * s), 15.9937 - 1.73949 + (-lx * s + ly * c), -36.7321 + 0.84976);
+    const Vec3 left_foot(7.4659 + 1.85590 + (lx * c + ly * s), 15.9937 - 1.73949 + (-lx * s + ly * c),
+                         -36.7321 + 0.84976);
     check_vec(world_position(m, 0, "LeftFoot"), left_foot, 1e-9);
-    const Vec3 left_leg(7.4659 + 1.85590 + (2.36836 * c - 6.50702 * s), 15.9937 - 1.73949 + (-2.36836 * s - 6.50702 * c),
-                        -36.7321 + 0.84976);
+    const Vec3 left_leg(7.4659 + 1.85590 + (2.36836 * c - 6.50702 * s),
+                        15.9937 - 1.73949 + (-2.36836 * s - 6.50702 * c), -36.7321 + 0.84976);
     check_vec(world_position(m, 0, "LeftLeg"), left_leg, 1e-9);
     // The spine has zero angles in frame 0, so Neck is a plain sum of offsets; Neck turns
     // Xrotation -16 (channels "Zrotation Yrotation Xrotation" = 0 0 -16) before Neck1.
@@ -517,9 +529,10 @@ TEST_CASE("FK on 07_05 frame 0 (the T-pose) matches a hand sum of offsets", "[bv
 // Export.
 
 TEST_CASE("written BVH re-imports to the same skeleton and frame image", "[bvh][write][real]") {
-    for (const char* path : {"cmu-bvh/motion-viewer/07_05.bvh", "cmu-bvh/bvh11/131_01.bvh",
-                             "bvh-dialects/bandai-namco/dataset-1_walk_normal_001.bvh", "bvh-dialects/bvh-matlab/louise.bvh",
-                             "bvh-dialects/pybvh/bvh_test2.bvh", "bvh-dialects/games-105/walk_forward.bvh"}) {
+    for (const char* path :
+         {"cmu-bvh/motion-viewer/07_05.bvh", "cmu-bvh/bvh11/131_01.bvh",
+          "bvh-dialects/bandai-namco/dataset-1_walk_normal_001.bvh", "bvh-dialects/bvh-matlab/louise.bvh",
+          "bvh-dialects/pybvh/bvh_test2.bvh", "bvh-dialects/games-105/walk_forward.bvh"}) {
         INFO(path);
         const Motion original = load_ok(test::mocap(path));
         const std::string text = write_bvh(original);
@@ -549,7 +562,8 @@ TEST_CASE("written BVH re-imports to the same skeleton and frame image", "[bvh][
 TEST_CASE("the writer keeps two ROOTs, partial channels and end sites", "[bvh][write]") {
     const Motion original = load_ok(test::data("bvh/quirks_cr.bvh"));
     const std::string text = write_bvh(original);
-    CHECK(text.find("ROOT prop\n{\n\tOFFSET 10.000000 0.000000 0.000000\n\tCHANNELS 2 Zrotation Xrotation\n\tEnd Site\n") !=
+    CHECK(text.find(
+              "ROOT prop\n{\n\tOFFSET 10.000000 0.000000 0.000000\n\tCHANNELS 2 Zrotation Xrotation\n\tEnd Site\n") !=
           std::string::npos);
     CHECK(text.find("\tJOINT mixamorig:Left Arm.001\n\t{\n") != std::string::npos);
     CHECK(text.find("Frames: 2\nFrame Time: 0.5\n") != std::string::npos);
@@ -589,7 +603,8 @@ TEST_CASE("the writer orders rotation channels by rotation_order and moves the v
     CHECK(text.find("CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n") != std::string::npos);
     CHECK(text.find("CHANNELS 2 Zrotation Xrotation\n") != std::string::npos);
     CHECK(text.find("OFFSET 0.000000 0.3333333333333333 0.000000\n") != std::string::npos);
-    CHECK(text.find("\n1.000000 2.000000 3.000000 30.000000 20.000000 10.000000 50.000000 40.000000\n") != std::string::npos);
+    CHECK(text.find("\n1.000000 2.000000 3.000000 30.000000 20.000000 10.000000 50.000000 40.000000\n") !=
+          std::string::npos);
     const Motion back = parse_ok(text);
     CHECK(back.skeleton.joints[1].offset == m.skeleton.joints[1].offset);
     check_vec(world_position(back, 0, "bone_end"), world_position(m, 0, "bone_end"), 1e-9);

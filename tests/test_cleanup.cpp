@@ -2,7 +2,6 @@
 // walks (CMU BVH, CMU ASF/AMC with axis pre-rotations, Bandai, games-105) clean and with
 // skate added, and bad input.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -57,7 +56,8 @@ Motion with_skate(const Motion& clean, double amplitude_m, double period_s) {
     const int column = m.column_of(root, m.up_axis == UpAxis::Y ? ChannelType::Xposition : ChannelType::Yposition);
     REQUIRE(column >= 0);
     const double amplitude = amplitude_m / m.unit.metres_per_unit;
-    for (int t = 0; t < m.frame_count(); ++t) m.frames(t, column) += amplitude * std::sin(2.0 * kPi * t / (period_s * m.fps));
+    for (int t = 0; t < m.frame_count(); ++t)
+        m.frames(t, column) += amplitude * std::sin(2.0 * kPi * t / (period_s * m.fps));
     return m;
 }
 
@@ -73,7 +73,8 @@ std::set<int> leg_columns(const Motion& m, const Feet& feet) {
 
 double max_step(const FrameImage& frames, int column) {
     double worst = 0.0;
-    for (Eigen::Index t = 1; t < frames.rows(); ++t) worst = std::max(worst, std::abs(frames(t, column) - frames(t - 1, column)));
+    for (Eigen::Index t = 1; t < frames.rows(); ++t)
+        worst = std::max(worst, std::abs(frames(t, column) - frames(t - 1, column)));
     return worst;
 }
 
@@ -93,12 +94,14 @@ double bone_length_change(const Motion& a, const Motion& b, const Feet& feet) {
 
 // Per contact of the input (with the cleanup's contact parameters), the largest horizontal
 // distance of the cleaned ankle from its mean over that contact, in mm.
-double worst_contact_drift_mm(const Motion& input, const Motion& cleaned, const Feet& feet, const ContactParams& params) {
+double worst_contact_drift_mm(const Motion& input, const Motion& cleaned, const Feet& feet,
+                              const ContactParams& params) {
     const FootContacts contacts = detect_contacts(input, forward_kinematics(input), feet, params);
     const PoseTrack poses = forward_kinematics(cleaned);
     const Vec3 up = input.up_axis == UpAxis::Y ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
     double worst = 0.0;
-    for (auto [flags, ankle] : {std::pair{&contacts.left, feet.left.ankle}, std::pair{&contacts.right, feet.right.ankle}}) {
+    for (auto [flags, ankle] :
+         {std::pair{&contacts.left, feet.left.ankle}, std::pair{&contacts.right, feet.right.ankle}}) {
         const int n = static_cast<int>(flags->size());
         for (int t = 0; t < n;) {
             if (!(*flags)[size_t(t)]) {
@@ -269,19 +272,22 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
             Result<CleanupReport> rc = cleanup_feet(clean_out);
             REQUIRE(rc);
             WARN(e.clip.path << ": skating ratio " << rep.before.ratio << " -> " << rep.after.ratio << ", sliding "
-                             << rep.before.sliding_mm << " -> " << rep.after.sliding_mm << " mm (clean " << rc->before.sliding_mm
-                             << " -> " << rc->after.sliding_mm << ", ratio " << rc->before.ratio << " -> " << rc->after.ratio
-                             << ", ankles move " << ankle_move(clean, clean_out, feet).mean_mm << " mm on average, at most "
+                             << rep.before.sliding_mm << " -> " << rep.after.sliding_mm << " mm (clean "
+                             << rc->before.sliding_mm << " -> " << rc->after.sliding_mm << ", ratio "
+                             << rc->before.ratio << " -> " << rc->after.ratio << ", ankles move "
+                             << ankle_move(clean, clean_out, feet).mean_mm << " mm on average, at most "
                              << ankle_move(clean, clean_out, feet).max_mm << " mm); contacts "
                              << rep.left.contacts_locked << "+" << rep.right.contacts_locked << ", pin error "
-                             << rep.left.max_pin_error_mm << "/" << rep.right.max_pin_error_mm << " mm, reverted " << rep.left.reverted
-                             << rep.right.reverted << "; " << 1000.0 * seconds / clean.frame_count() << " s per 1000 frames");
+                             << rep.left.max_pin_error_mm << "/" << rep.right.max_pin_error_mm << " mm, reverted "
+                             << rep.left.reverted << rep.right.reverted << "; "
+                             << 1000.0 * seconds / clean.frame_count() << " s per 1000 frames");
 
             SECTION("skate goes far down, never up") {
                 CHECK(rep.before.ratio > 0.01);
                 CHECK(rep.after.ratio <= e.ratio_fraction * rep.before.ratio);
                 CHECK(rep.after.sliding_mm <= rep.before.sliding_mm);
-                CHECK(rep.after.sliding_mm - rc->before.sliding_mm <= e.excess_fraction * (rep.before.sliding_mm - rc->before.sliding_mm));
+                CHECK(rep.after.sliding_mm - rc->before.sliding_mm <=
+                      e.excess_fraction * (rep.before.sliding_mm - rc->before.sliding_mm));
                 CHECK(rep.left.contacts_locked >= 1);
                 CHECK(rep.right.contacts_locked >= 1);
                 for (const FootCleanup* f : {&rep.left, &rep.right})
@@ -293,7 +299,8 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
                 const std::set<int> legs = leg_columns(skating, feet);
                 int changed_outside = 0;
                 for (int c = 0; c < skating.channel_count(); ++c) {
-                    if (!legs.count(c) || !is_rotation(skating.column(c).channel)) changed_outside += cleaned.frames.col(c) != skating.frames.col(c);
+                    if (!legs.count(c) || !is_rotation(skating.column(c).channel))
+                        changed_outside += cleaned.frames.col(c) != skating.frames.col(c);
                 }
                 CHECK(changed_outside == 0);
                 CHECK(cleaned.frames != skating.frames);

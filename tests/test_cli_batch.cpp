@@ -2,7 +2,6 @@
 // one; outputs re-import, the CSV has a line per clip, the broken file is named and the batch
 // goes on; memory does not grow from clip to clip.
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -72,8 +71,8 @@ TEST_CASE("batch over 3 real clips and a broken one: 3 outputs, 4 CSV lines, exi
     CHECK(r.out.find("batch: 4 clip(s), 3 ok, 1 failed") != std::string::npos);
 
     // Three outputs that re-import at the requested length and the inputs' frame rates.
-    const std::vector<std::pair<std::string, double>> expected = {{"07_05.bvh", 120.0}, {"walk.bvh", 30.0},
-                                                                  {"07_02-walk.bvh", 120.0}};
+    const std::vector<std::pair<std::string, double>> expected = {
+        {"07_05.bvh", 120.0}, {"walk.bvh", 30.0}, {"07_02-walk.bvh", 120.0}};
     for (const auto& [name, fps] : expected) {
         Result<Motion> back = load_motion(out + "/" + name);
         INFO(name);
@@ -153,7 +152,8 @@ TEST_CASE("batch memory is flat: VmRSS after clip 20 is within 20 MB of clip 1",
     CHECK(peak_mb.back() - peak_mb.front() < 20.0);
     // Every output was written (20 distinct names).
     int outputs = 0;
-    for (const fs::directory_entry& entry : fs::directory_iterator(dir + "/out")) outputs += entry.is_regular_file() ? 1 : 0;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir + "/out"))
+        outputs += entry.is_regular_file() ? 1 : 0;
     CHECK(outputs == 20);
 }
 

@@ -1,7 +1,6 @@
 // motex-cli's picture and table commands end to end: `image`, `correlation`, `loop`, on real
 // files, checked against the engine's own numbers.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <sstream>
 
@@ -114,8 +113,8 @@ TEST_CASE("engine commands leave out the synthetic rest frame of the cgspeed con
     CHECK(load_or_fail(file).frame_count() == raw->frame_count() - 1);
     // Files without one keep every frame: the IK re-export of 02_01, Bandai, an AMC, the default clip.
     for (const std::string& other : {mocap("cmu-bvh/InverseKinematics/02_01.bvh"),
-                                    mocap("bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"),
-                                    std::string(MOTEX_SOURCE_DIR) + "/assets/walk.bvh"}) {
+                                     mocap("bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"),
+                                     std::string(MOTEX_SOURCE_DIR) + "/assets/walk.bvh"}) {
         Result<Motion> m = load_motion(other);
         REQUIRE(m.ok());
         CHECK_FALSE(has_synthetic_rest_frame(*m));

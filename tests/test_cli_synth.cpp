@@ -1,7 +1,6 @@
 // motex-cli's engine commands end to end on real walks: `synth` with every method (output,
 // report, determinism, errors) and `analyze`.
 #include <catch2/catch.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include "core/io/motion_file.h"
@@ -62,8 +61,8 @@ TEST_CASE("synth runs every method on 07_05 and writes the walk and a report") {
 TEST_CASE("synth is deterministic for a seed and differs for another") {
     const std::string dir = scratch_dir("cli-synth-seed");
     const auto run = [&](const std::string& name, int seed) {
-        const CommandResult r =
-            synth("--method patch --frames 500 --seed " + std::to_string(seed) + " -o " + shell_quote(dir + "/" + name));
+        const CommandResult r = synth("--method patch --frames 500 --seed " + std::to_string(seed) + " -o " +
+                                      shell_quote(dir + "/" + name));
         INFO(r.err);
         REQUIRE(r.exit_code == 0);
         return read_file(dir + "/" + name);
@@ -102,8 +101,8 @@ TEST_CASE("synth takes several clips of one skeleton and manual stride boundarie
     CHECK(load_or_fail(out).frame_count() == 1200);  // 10 s at 120 fps
 
     const std::string manual = scratch_dir("cli-synth-manual") + "/tile.bvh";
-    const CommandResult m = synth("--method tile --frames 400 --boundaries 40,170,300,430 --strides 0,2,1 -o " +
-                                  shell_quote(manual));
+    const CommandResult m =
+        synth("--method tile --frames 400 --boundaries 40,170,300,430 --strides 0,2,1 -o " + shell_quote(manual));
     INFO(m.err);
     REQUIRE(m.exit_code == 0);
     CHECK(load_or_fail(manual).frame_count() == 400);

@@ -1,7 +1,6 @@
 // Foot contacts from FK: against the generated walk's plan, on real walks, in other units
 // and up axes, and on hand-made tracks for the gap filling.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/analysis/contacts.h"

@@ -1,6 +1,5 @@
 // Pearson correlation between channels (paper Sec. 4) and the foot-slide detector (Sec. 6).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "core/analysis/contacts.h"
@@ -40,7 +39,9 @@ double naive_pearson(const Eigen::MatrixXd& v, int a, int b) {
     return sab / std::sqrt(saa * sbb);
 }
 
-int column(const Motion& m, const char* joint, ChannelType channel) { return m.column_of(*m.skeleton.find(joint), channel); }
+int column(const Motion& m, const char* joint, ChannelType channel) {
+    return m.column_of(*m.skeleton.find(joint), channel);
+}
 
 double mean_over(const std::vector<double>& values, const std::vector<bool>& where) {
     double sum = 0;
@@ -163,7 +164,7 @@ TEST_CASE("foot-slide correlation: low in stance, high when the planted foot sli
     }
     const FootSlideSignal slid = foot_slide_correlation(m, sliding, *feet, 15);
     CHECK(mean_over(slid.left, contacts.left) > 0.7);  // measured 0.88
-    CHECK(slid.right == real.right);                    // the other foot is untouched
+    CHECK(slid.right == real.right);                   // the other foot is untouched
 }
 
 TEST_CASE("foot-slide correlation: invalid input", "[correlation]") {

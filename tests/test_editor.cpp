@@ -53,7 +53,8 @@ TEST_CASE("the editor edits a real walk through commands", "[app-model][editor]"
         CHECK(edited->frame_count() == 91);
         const Motion& source = *editor.current_motion();
         const int root = root_motion_joint(source);
-        const int x = source.column_of(root, ChannelType::Xposition), y = source.column_of(root, ChannelType::Yposition);
+        const int x = source.column_of(root, ChannelType::Xposition),
+                  y = source.column_of(root, ChannelType::Yposition);
         CHECK(edited->frames.col(x).maxCoeff() == edited->frames.col(x).minCoeff());
         // Height still moves (the walk's bob), and it is the source's frame 10 onwards.
         CHECK(edited->frames(0, y) == source.frames(10, y));

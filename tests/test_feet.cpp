@@ -25,13 +25,18 @@ struct Expected {
 // End Sites); louise's legs end at the ankle, so its toe is the ankle's end site.
 const Expected kSkeletons[] = {
     {"bvh-dialects/assimp/Boxing_Toes.bvh", "LeftAnkle", "LeftToes", "RightAnkle", "RightToes", "LeftKnee", "LeftHip"},
-    {"bvh-dialects/bandai-namco/dataset-1_run_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L", "UpperLeg_L"},
-    {"bvh-dialects/bandai-namco/dataset-1_walk_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L", "UpperLeg_L"},
-    {"bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L", "UpperLeg_L"},
-    {"bvh-dialects/bvh-matlab/louise.bvh", "LeftAnkle", "LeftAnkle_end", "RightAnkle", "RightAnkle_end", "LeftKnee", "LeftHip"},
+    {"bvh-dialects/bandai-namco/dataset-1_run_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L",
+     "UpperLeg_L"},
+    {"bvh-dialects/bandai-namco/dataset-1_walk_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L",
+     "UpperLeg_L"},
+    {"bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh", "Foot_L", "Toes_L", "Foot_R", "Toes_R", "LowerLeg_L",
+     "UpperLeg_L"},
+    {"bvh-dialects/bvh-matlab/louise.bvh", "LeftAnkle", "LeftAnkle_end", "RightAnkle", "RightAnkle_end", "LeftKnee",
+     "LeftHip"},
     {"bvh-dialects/games-105/walk_forward.bvh", "lAnkle", "lToeJoint", "rAnkle", "rToeJoint", "lKnee", "lHip"},
     {"bvh-dialects/pybvh/bvh_test2.bvh", "LeftAnkle", "LeftToe", "RightAnkle", "RightToe", "LeftKnee", "LeftHip"},
-    {"cmu-bvh/InverseKinematics/02_01.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
+    {"cmu-bvh/InverseKinematics/02_01.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg",
+     "LeftUpLeg"},
     {"cmu-bvh/assimp/01_01.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
     {"cmu-bvh/bvh11/131_01.bvh", "LeftAnkle", "LeftToe", "RightAnkle", "RightToe", "LeftKnee", "LeftHip"},
     {"cmu-bvh/bvh11/131_02.bvh", "LeftAnkle", "LeftToe", "RightAnkle", "RightToe", "LeftKnee", "LeftHip"},
@@ -42,7 +47,8 @@ const Expected kSkeletons[] = {
     {"cmu-bvh/motion-viewer/07_05.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
     {"cmu-bvh/motion-viewer/09_06.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
     {"cmu-bvh/motion-viewer/09_12.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
-    {"cmu-bvh/pybvh/cmu_12_01_walk.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg", "LeftUpLeg"},
+    {"cmu-bvh/pybvh/cmu_12_01_walk.bvh", "LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase", "LeftLeg",
+     "LeftUpLeg"},
     {"cmu-amc/mocap-roboschool-demo/12.asf", "lfoot", "ltoes", "rfoot", "rtoes", "ltibia", "lfemur"},
     {"cmu-amc/mocapPlayer/07-walk.asf", "lfoot", "ltoes", "rfoot", "rtoes", "ltibia", "lfemur"},
     {"cmu-amc/mocapPlayer/09-run.asf", "lfoot", "ltoes", "rfoot", "rtoes", "ltibia", "lfemur"},
@@ -133,7 +139,8 @@ TEST_CASE("feet: name conventions of other rigs", "[feet]") {
         CHECK(name_of(s, f->right.ankle) == "Bip01 R Foot");
     }
     SECTION("Blender suffixes, ankle above a foot joint") {
-        const Skeleton s = two_legs({"pelvis", "thigh.L", "shin.L", "ankle.L", "foot.L", "thigh.R", "shin.R", "ankle.R", "foot.R"});
+        const Skeleton s =
+            two_legs({"pelvis", "thigh.L", "shin.L", "ankle.L", "foot.L", "thigh.R", "shin.R", "ankle.R", "foot.R"});
         Result<Feet> f = find_feet(s);
         REQUIRE(f.ok());
         CHECK(name_of(s, f->left.ankle) == "ankle.L");

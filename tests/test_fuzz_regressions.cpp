@@ -2,7 +2,6 @@
 // input is tests/data/fuzz/<target>-<short-name>, and the parser must now give a clear error
 // (a message naming the file and what was expected) where it used to crash, hang or misread.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "app/model/project_file.h"
@@ -35,7 +34,8 @@ TEST_CASE("fuzz_project: a path with a leading double slash survives a round tri
     CHECK(project->state.clips[0].path == "/walks/07_15.bvh");
     CHECK(project->state.clips[1].path == "/");
     CHECK(project->state.clips[2].path == "/walks/07_05.bvh");
-    Result<app::ProjectFile> back = app::parse_project(app::project_json(project->state, path, project->autosave_of), path);
+    Result<app::ProjectFile> back =
+        app::parse_project(app::project_json(project->state, path, project->autosave_of), path);
     REQUIRE(back.ok());
     CHECK(back->state == project->state);
     CHECK(app::normalized_path("//tmp//x/../y.bvh") == "/tmp/y.bvh");

@@ -1,12 +1,10 @@
 #include <catch2/catch.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/fk.h"
@@ -75,7 +73,8 @@ struct Reference {
 
     double start_time() const {
         double start = 1e30;
-        for (const auto& sampler : doc["animations"][0]["samplers"]) start = std::min(start, double(floats(sampler["input"])[0]));
+        for (const auto& sampler : doc["animations"][0]["samplers"])
+            start = std::min(start, double(floats(sampler["input"])[0]));
         return start;
     }
 
@@ -92,8 +91,10 @@ struct Reference {
                 has_matrix[n] = true;
                 for (int i = 0; i < 16; ++i) matrix[n][i / 4][i % 4] = node["matrix"][i].get<double>();
             }
-            if (node.contains("translation")) t[n] = Vec3(node["translation"][0], node["translation"][1], node["translation"][2]);
-            if (node.contains("rotation")) r[n] = Quat(node["rotation"][3], node["rotation"][0], node["rotation"][1], node["rotation"][2]);
+            if (node.contains("translation"))
+                t[n] = Vec3(node["translation"][0], node["translation"][1], node["translation"][2]);
+            if (node.contains("rotation"))
+                r[n] = Quat(node["rotation"][3], node["rotation"][0], node["rotation"][1], node["rotation"][2]);
             if (node.contains("scale")) s[n] = Vec3(node["scale"][0], node["scale"][1], node["scale"][2]);
         }
         const auto& animation = doc["animations"][0];
@@ -107,7 +108,8 @@ struct Reference {
             size_t k = 0;
             while (k + 1 < keys.size() && keys[k + 1] <= time) ++k;
             const size_t k1 = std::min(k + 1, keys.size() - 1);
-            const double u = (k1 == k || time <= keys[k]) ? 0.0 : std::min(1.0, (time - keys[k]) / (keys[k1] - keys[k]));
+            const double u =
+                (k1 == k || time <= keys[k]) ? 0.0 : std::min(1.0, (time - keys[k]) / (keys[k1] - keys[k]));
             auto at = [&](size_t key, int c) { return double(values[key * n + c]); };
             if (path == "rotation") {
                 const Quat a(at(k, 3), at(k, 0), at(k, 1), at(k, 2)), b(at(k1, 3), at(k1, 0), at(k1, 1), at(k1, 2));
@@ -119,8 +121,10 @@ struct Reference {
         }
         std::vector<Mat4> out(nodes.size());
         for (size_t n = 0; n < nodes.size(); ++n) {
-            if (has_matrix[n]) out[n] = matrix[n];
-            else out[n] = glm::translate(Mat4(1.0), t[n]) * glm::mat4_cast(r[n]) * glm::scale(Mat4(1.0), s[n]);
+            if (has_matrix[n])
+                out[n] = matrix[n];
+            else
+                out[n] = glm::translate(Mat4(1.0), t[n]) * glm::mat4_cast(r[n]) * glm::scale(Mat4(1.0), s[n]);
         }
         return out;
     }
@@ -130,7 +134,8 @@ struct Reference {
         const std::vector<Mat4> locals = local_matrices(time);
         std::vector<int> parent(locals.size(), -1);
         for (size_t n = 0; n < locals.size(); ++n)
-            for (const auto& child : doc["nodes"][n].value("children", nlohmann::json::array())) parent[child.get<int>()] = int(n);
+            for (const auto& child : doc["nodes"][n].value("children", nlohmann::json::array()))
+                parent[child.get<int>()] = int(n);
         Mat4 world(1.0);
         for (int n = target; n >= 0; n = parent[n]) world = locals[n] * world;
         return Vec3(world[3]);
@@ -171,11 +176,13 @@ struct ValidatorSummary {
 ValidatorSummary validate(const std::string& file) {
     const std::string validator_dir = MOTEX_VALIDATOR_DIR;
     if (!std::filesystem::exists(validator_dir + "/node_modules/gltf-validator/package.json"))
-        FAIL("the Khronos glTF validator is not installed in " << validator_dir << ": run bash scripts/setup.sh " << MOTEX_BUILD_DIR);
+        FAIL("the Khronos glTF validator is not installed in " << validator_dir << ": run bash scripts/setup.sh "
+                                                               << MOTEX_BUILD_DIR);
     if (motex::test::run_command("command -v node").exit_code != 0) FAIL("node is not on PATH: run scripts/setup.sh");
     const std::string script = std::string(MOTEX_SOURCE_DIR) + "/tests/gltf_validate.mjs";
-    const auto result = motex::test::run_command("node " + motex::test::shell_quote(script) + " --validator-dir " +
-                                                 motex::test::shell_quote(validator_dir) + " " + motex::test::shell_quote(file));
+    const auto result =
+        motex::test::run_command("node " + motex::test::shell_quote(script) + " --validator-dir " +
+                                 motex::test::shell_quote(validator_dir) + " " + motex::test::shell_quote(file));
     INFO(result.err);
     REQUIRE((result.exit_code == 0 || result.exit_code == 1));
     const nlohmann::json report = nlohmann::json::parse(result.out);
@@ -198,7 +205,8 @@ void check_export_is_valid(const Motion& motion, const std::string& file) {
     const ValidatorSummary summary = validate(file);
     INFO(file << "\n" << summary.codes);
     WARN("validator on " << std::filesystem::path(file).filename().string() << ": " << summary.errors << " errors, "
-                         << summary.warnings << " warnings, " << summary.infos << " infos, " << summary.hints << " hints");
+                         << summary.warnings << " warnings, " << summary.infos << " infos, " << summary.hints
+                         << " hints");
     CHECK(summary.errors == 0);
     CHECK(summary.warnings == 0);
 }
@@ -366,8 +374,9 @@ TEST_CASE("imported world positions match an independent evaluation of the node 
         const char* file;
         std::vector<int> frames;
     };
-    for (const Case& c : {Case{"gltf/delfem2/CesiumMan.glb", {0, 7, 33, 60}}, Case{"gltf/delfem2/RiggedFigure.glb", {0, 11, 37}},
-                          Case{"gltf/glTF-Blender-IO/03_skinned_cylinder.gltf", {0, 13, 45}}}) {
+    for (const Case& c :
+         {Case{"gltf/delfem2/CesiumMan.glb", {0, 7, 33, 60}}, Case{"gltf/delfem2/RiggedFigure.glb", {0, 11, 37}},
+          Case{"gltf/glTF-Blender-IO/03_skinned_cylinder.gltf", {0, 13, 45}}}) {
         INFO(c.file);
         const Motion motion = load_or_fail(mocap(c.file));
         const Reference ref = Reference::open(mocap(c.file));
@@ -448,7 +457,8 @@ TEST_CASE("exported .gltf has a relative .bin and the expected structure", "[glt
 
 TEST_CASE("glTF round trip: export then import gives the same world positions", "[gltf]") {
     const std::string dir = motex::test::scratch_dir("gltf-round-trip");
-    for (const char* file : {"gltf/delfem2/CesiumMan.glb", "gltf/delfem2/RiggedSimple.glb", "gltf/glTF-Blender-IO/03_skinned_cylinder.gltf"}) {
+    for (const char* file : {"gltf/delfem2/CesiumMan.glb", "gltf/delfem2/RiggedSimple.glb",
+                             "gltf/glTF-Blender-IO/03_skinned_cylinder.gltf"}) {
         INFO(file);
         const Motion original = load_or_fail(mocap(file));
         check_round_trip(original, dir + "/round.glb");
@@ -482,7 +492,8 @@ TEST_CASE("Z-up motions are exported Y up", "[gltf][bvh]") {
     check_export_is_valid(motion, dir + "/z_up.glb");
     const Motion reloaded = load_or_fail(dir + "/z_up.glb", motion.fps);
     CHECK(max_world_difference(motion, reloaded) < 1e-4);
-    std::vector<JointTransform> before(size_t(motion.skeleton.joint_count())), after(size_t(reloaded.skeleton.joint_count()));
+    std::vector<JointTransform> before(size_t(motion.skeleton.joint_count())),
+        after(size_t(reloaded.skeleton.joint_count()));
     world_transforms(motion.skeleton, frame_span(motion.frames, 50), before);
     world_transforms(reloaded.skeleton, frame_span(reloaded.frames, 50), after);
     const double mpu = motion.unit.metres_per_unit;
@@ -498,5 +509,6 @@ TEST_CASE("cyclic or shared node hierarchies are rejected", "[gltf]") {
     const Result<Motion> cycle = load_gltf(dir + "/cycle.gltf");
     REQUIRE_FALSE(cycle);
     INFO(cycle.error().to_string());
-    CHECK((cycle.error().message.find("cycle") != std::string::npos || cycle.error().message.find("parent") != std::string::npos));
+    CHECK((cycle.error().message.find("cycle") != std::string::npos ||
+           cycle.error().message.find("parent") != std::string::npos));
 }

@@ -2,10 +2,8 @@
 // without overflowing the stack, and sizes a file claims (frames, channels, accessor counts,
 // buffer lengths, JSON nesting) are refused with a clear error before anything is allocated.
 #include <catch2/catch.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -25,7 +23,8 @@ constexpr int kDeep = 100000;
 // root stands at (5, 0, 0) and whose joints do not rotate.
 std::string deep_bvh() {
     std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
-    for (int i = 1; i <= kDeep; ++i) text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n";
+    for (int i = 1; i <= kDeep; ++i)
+        text += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n";
     text += "End Site\n{\nOFFSET 0 2 0\n}\n";
     for (int i = 0; i <= kDeep; ++i) text += "}\n";
     text += "MOTION\nFrames: 1\nFrame Time: 0.033333\n5 0 0";
@@ -35,8 +34,9 @@ std::string deep_bvh() {
 
 // A chain root -> b1 -> ... -> b<kDeep>, each bone 1 unit along +Y, without dofs.
 std::string deep_asf() {
-    std::string text = ":version 1.10\n:name chain\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n"
-                       "  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
+    std::string text =
+        ":version 1.10\n:name chain\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n"
+        "  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
     for (int i = 1; i <= kDeep; ++i)
         text += "begin\nname b" + std::to_string(i) + "\ndirection 0 1 0\nlength 1\naxis 0 0 0 XYZ\nend\n";
     text += ":hierarchy\nbegin\nroot b1\n";
@@ -61,13 +61,16 @@ std::string gltf_chain(int nodes, const std::function<void(nlohmann::json&)>& pa
     doc["nodes"] = std::move(node_list);
     doc["skins"] = json::array({{{"joints", std::move(joints)}}});
     // One key time (0.0f) and one identity quaternion: 20 bytes.
-    doc["buffers"] = json::array({{{"byteLength", 20}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAgD8="}}});
+    doc["buffers"] = json::array(
+        {{{"byteLength", 20}, {"uri", "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAgD8="}}});
     doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}},
                                       {{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 16}}});
-    doc["accessors"] = json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 1}, {"type", "SCALAR"}, {"min", {0}}, {"max", {0}}},
-                                    {{"bufferView", 1}, {"componentType", 5126}, {"count", 1}, {"type", "VEC4"}}});
-    doc["animations"] = json::array({{{"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}}})},
-                                      {"samplers", json::array({{{"input", 0}, {"output", 1}}})}}});
+    doc["accessors"] = json::array(
+        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 1}, {"type", "SCALAR"}, {"min", {0}}, {"max", {0}}},
+         {{"bufferView", 1}, {"componentType", 5126}, {"count", 1}, {"type", "VEC4"}}});
+    doc["animations"] =
+        json::array({{{"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "rotation"}}}}})},
+                      {"samplers", json::array({{{"input", 0}, {"output", 1}}})}}});
     if (patch) patch(doc);
     return doc.dump();
 }
@@ -138,21 +141,25 @@ TEST_CASE("sizes a BVH claims are checked against its length", "[limits][bvh]") 
     CHECK(frames.error().message.find("expected a frame count the data can hold") != std::string::npos);
     CHECK(frames.error().line == 8);
 
-    Result<Motion> channels = parse_bvh("HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1000000000 Xposition\n}\n", "channels.bvh");
+    Result<Motion> channels =
+        parse_bvh("HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1000000000 Xposition\n}\n", "channels.bvh");
     REQUIRE_FALSE(channels.ok());
     CHECK(channels.error().message == "expected 0 to 6 channels, found 1000000000");
 }
 
 TEST_CASE("accessor counts and buffer lengths a glTF claims are checked before allocation", "[limits][gltf]") {
-    Result<Motion> count = parse_gltf(gltf_chain(2, [](nlohmann::json& doc) { doc["accessors"][1]["count"] = 4000000000LL; }), "count.gltf");
+    Result<Motion> count = parse_gltf(
+        gltf_chain(2, [](nlohmann::json& doc) { doc["accessors"][1]["count"] = 4000000000LL; }), "count.gltf");
     REQUIRE_FALSE(count.ok());
     CHECK(count.error().message.find("out of range of its buffer view") != std::string::npos);
 
-    Result<Motion> length = parse_gltf(gltf_chain(2, [](nlohmann::json& doc) { doc["buffers"][0]["byteLength"] = 4000000000LL; }), "length.gltf");
+    Result<Motion> length = parse_gltf(
+        gltf_chain(2, [](nlohmann::json& doc) { doc["buffers"][0]["byteLength"] = 4000000000LL; }), "length.gltf");
     REQUIRE_FALSE(length.ok());
     CHECK_FALSE(length.error().message.empty());
 
-    Result<Motion> view = parse_gltf(gltf_chain(2, [](nlohmann::json& doc) { doc["bufferViews"][1]["byteLength"] = 4000000000LL; }), "view.gltf");
+    Result<Motion> view = parse_gltf(
+        gltf_chain(2, [](nlohmann::json& doc) { doc["bufferViews"][1]["byteLength"] = 4000000000LL; }), "view.gltf");
     REQUIRE_FALSE(view.ok());
     CHECK_FALSE(view.error().message.empty());
 }
@@ -160,7 +167,9 @@ TEST_CASE("accessor counts and buffer lengths a glTF claims are checked before a
 TEST_CASE("a long, wide glTF animation is refused before its samples are allocated", "[limits][gltf]") {
     // Two keys 100000 s apart: 3 million frames at 30 fps, times 1000 joints.
     auto two_distant_keys = [](nlohmann::json& doc) {
-        doc["buffers"][0] = {{"byteLength", 40}, {"uri", "data:application/octet-stream;base64,AAAAAABQw0cAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPw=="}};
+        doc["buffers"][0] = {
+            {"byteLength", 40},
+            {"uri", "data:application/octet-stream;base64,AAAAAABQw0cAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPw=="}};
         doc["bufferViews"][0]["byteLength"] = 8;
         doc["bufferViews"][1] = {{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 32}};
         doc["accessors"][0]["count"] = 2;
@@ -169,7 +178,8 @@ TEST_CASE("a long, wide glTF animation is refused before its samples are allocat
     };
     Result<Motion> wide = parse_gltf(gltf_chain(1000, two_distant_keys), "wide.gltf");
     REQUIRE_FALSE(wide.ok());
-    CHECK(wide.error().message == "expected at most 16777216 sampled joint transforms, got 3000001 frames x 1000 joints (lower the fps?)");
+    CHECK(wide.error().message ==
+          "expected at most 16777216 sampled joint transforms, got 3000001 frames x 1000 joints (lower the fps?)");
 
     GltfImportOptions slow;
     slow.fps = 0.01;  // 1001 frames of 2 joints is fine

@@ -5,7 +5,9 @@
 using namespace motex;
 
 namespace {
-double rotation_difference(const Quat& a, const Quat& b) { return 1.0 - std::abs(glm::dot(glm::normalize(a), glm::normalize(b))); }
+double rotation_difference(const Quat& a, const Quat& b) {
+    return 1.0 - std::abs(glm::dot(glm::normalize(a), glm::normalize(b)));
+}
 }  // namespace
 
 TEST_CASE("rotation orders parse only permutations of XYZ", "[math]") {

@@ -86,8 +86,8 @@ TEST_CASE("percentile: a value of the data at rank round(p (n - 1))", "[metrics]
     CHECK(percentile(five, 2.0) == 5.0);
     std::vector<double> hundred(100);
     for (int i = 0; i < 100; ++i) hundred[static_cast<std::size_t>(99 - i)] = i + 1.0;  // 100 .. 1
-    CHECK(percentile(hundred, 0.95) == 95.0);  // rank 94.05
-    CHECK(percentile(hundred, 0.99) == 99.0);  // rank 98.01
+    CHECK(percentile(hundred, 0.95) == 95.0);                                           // rank 94.05
+    CHECK(percentile(hundred, 0.99) == 99.0);                                           // rank 98.01
     std::vector<double> scratch = hundred;
     CHECK(percentile_in_place(scratch, 0.5) == 51.0);  // rank 49.5 rounds up
 }
@@ -281,8 +281,9 @@ TEST_CASE("coverage: itself, a synthesized walk, and unrelated clips", "[metrics
     CHECK(second->ratio >= second_half_windows);
     CHECK(second->ratio < 0.9);
 
-    for (const auto& [amc, asf] : {std::pair{"cmu-amc/mocapPlayer/09_06-run.amc", "cmu-amc/mocapPlayer/09-run.asf"},
-                                   std::pair{"cmu-amc/mocapPlayer/131_04-dance.amc", "cmu-amc/mocapPlayer/131-dance.asf"}}) {
+    for (const auto& [amc, asf] :
+         {std::pair{"cmu-amc/mocapPlayer/09_06-run.amc", "cmu-amc/mocapPlayer/09-run.asf"},
+          std::pair{"cmu-amc/mocapPlayer/131_04-dance.amc", "cmu-amc/mocapPlayer/131-dance.asf"}}) {
         const Result<Coverage> other = measure_coverage(make_texture(load(amc, asf)), {input});
         REQUIRE(other.ok());
         CHECK(other->ratio < 0.02);
@@ -306,7 +307,8 @@ TEST_CASE("coverage equals the brute-force window search", "[metrics]") {
     const Eigen::RowVectorXd w = texture_column_weights(inputs);
     Eigen::RowVectorXd mean = (inputs[0].values.colwise().sum() + inputs[1].values.colwise().sum()) / 62.0;
     double variance = 0.0;
-    for (const Texture& t : inputs) variance += ((t.values.rowwise() - mean).array().rowwise() * w.array()).square().sum();
+    for (const Texture& t : inputs)
+        variance += ((t.values.rowwise() - mean).array().rowwise() * w.array()).square().sum();
     const double two_s = 2.0 * variance / 62.0;
     std::vector<double> best;  // per input window, min over output windows of d / 2S
     for (const Texture& t : inputs)
@@ -373,8 +375,8 @@ TEST_CASE("compute_metrics of a patch-synthesized walk", "[metrics][real]") {
     REQUIRE(m.skate.has_value());
     CHECK(m.skate->ratio < 0.05);
     CHECK(m.strides.touchdown.count >= 5);
-    std::printf("patch output strides: %d touchdown strides of %.3f s, autocorrelation %.3f s\n", m.strides.touchdown.count,
-                m.strides.touchdown.mean_seconds, m.strides.autocorrelation.seconds);
+    std::printf("patch output strides: %d touchdown strides of %.3f s, autocorrelation %.3f s\n",
+                m.strides.touchdown.count, m.strides.touchdown.mean_seconds, m.strides.autocorrelation.seconds);
     CHECK(m.strides.autocorrelation.seconds == Approx(1.57).margin(0.1));
 }
 

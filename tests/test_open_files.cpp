@@ -2,7 +2,6 @@
 // first openable file opens, the others are reported), the file browser's folder listing and
 // the export the dialog runs, on a real clip.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 
 #include "app/model/editor.h"
@@ -148,7 +147,8 @@ TEST_CASE("a folder lists its subfolders first, then the files that pass the fil
     }
     SECTION("a folder of many files is cut off at the limit") {
         const std::string big = scratch_dir("open-files-big");
-        for (size_t i = 0; i < kMaxFolderEntries + 5; ++i) REQUIRE(write_file_atomic(big + "/f" + std::to_string(i) + ".bvh", ""));
+        for (size_t i = 0; i < kMaxFolderEntries + 5; ++i)
+            REQUIRE(write_file_atomic(big + "/f" + std::to_string(i) + ".bvh", ""));
         Result<FolderListing> cut = list_folder(big, is_listed_motion_file);
         REQUIRE(cut);
         CHECK(cut->entries.size() == kMaxFolderEntries);

@@ -1,7 +1,6 @@
 // core/plot/curves.h and core/plot/provenance.h: the pictures behind the app's Curves export
 // and provenance view, checked pixel by pixel.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <set>
 
@@ -125,7 +124,8 @@ TEST_CASE("provenance_picture of a patch synthesis of CMU 07_05 shows its patche
     // Every pixel is its sample's colour.
     for (int r = 0; r < 600; r += 37)
         for (int col = 0; col < int(prov.clip.cols()); col += 5)
-            CHECK(pixel(p, col * 2 + 1, r) == provenance_color(prov.clip(r, col), prov.frame(r, col), motion->frame_count()));
+            CHECK(pixel(p, col * 2 + 1, r) ==
+                  provenance_color(prov.clip(r, col), prov.frame(r, col), motion->frame_count()));
     // A column of the hip: copied runs change colour at every jump, so there are several
     // distinct colours down it, as many as the patches (jumps of the source frame).
     const int column = int(prov.clip.cols()) / 2;

@@ -1,7 +1,6 @@
 // Project files of the app's editing model (app/model/project_file): the round trip and the
 // errors of bad files.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -62,8 +61,8 @@ TEST_CASE("bad project files are errors that name the file and what was expected
     const std::string dir = scratch_dir("app-model-project-invalid");
     const std::string walk = mocap(kWalk);
     auto project_with = [&](const std::string& clip_fields, const std::string& extra = "") {
-        return "{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"" + walk + "\"" + clip_fields + "}]" +
-               extra + "}";
+        return "{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"" + walk + "\"" + clip_fields +
+               "}]" + extra + "}";
     };
     struct Case {
         std::string text, expected;
@@ -72,7 +71,8 @@ TEST_CASE("bad project files are errors that name the file and what was expected
         {"{\"format\": \"motex-project\",\n  \"version\": 1,\n  \"clips\": [}", "bad.json:3:"},
         {"", "bad.json:1:"},
         {"[1, 2]", "expected a JSON object"},
-        {"{\"format\": \"motex-project\", \"version\": 2, \"clips\": []}", "expected version to be a whole number between 1 and 1"},
+        {"{\"format\": \"motex-project\", \"version\": 2, \"clips\": []}",
+         "expected version to be a whole number between 1 and 1"},
         {"{\"format\": \"other\", \"version\": 1, \"clips\": []}", "expected \"format\": \"motex-project\""},
         {"{\"format\": \"motex-project\", \"version\": 1}", "expected a field \"clips\""},
         {project_with(", \"marks\": [30, 10]"), "expected clips[0].marks in ascending order"},
@@ -80,7 +80,8 @@ TEST_CASE("bad project files are errors that name the file and what was expected
         {project_with(", \"marks\": [1.5]"), "expected clips[0].marks[0] to be a whole number"},
         {project_with(", \"trim\": [50, 10]"), "expected clips[0].trim first <= last"},
         {project_with("", ", \"current\": 3"), "expected current (a clip index)"},
-        {project_with("", ", \"synthesis\": {\"method\": \"magic\"}"), "expected method pixel, patch, tile, pca or joint"},
+        {project_with("", ", \"synthesis\": {\"method\": \"magic\"}"),
+         "expected method pixel, patch, tile, pca or joint"},
         {project_with("", ", \"synthesis\": {\"overlap\": 0}"), "expected overlap between 1 and 2048"},
         {project_with(", \"marks\": [10, 600]"), "expected marks between 0 and 516, got 600"},
         {"{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"missing.bvh\"}]}", "missing.bvh"},

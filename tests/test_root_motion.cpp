@@ -104,7 +104,7 @@ TEST_CASE("a straight walk's deltas: steady forward speed, little sideways motio
 }
 
 TEST_CASE("resampling keeps the duration and the pose at shared instants", "[resample]") {
-    const Motion m = load(kWalks[0]);  // 120 fps
+    const Motion m = load(kWalks[0]);              // 120 fps
     const Motion half = resample(m, m.fps / 2.0);  // the file says 0.0083333 s: not exactly 120 fps
     CHECK(half.fps == m.fps / 2.0);
     CHECK(half.frame_count() == (m.frame_count() - 1) / 2 + 1);

@@ -1,7 +1,6 @@
 // Strides: right-foot touchdowns against the independent autocorrelation cycle detector on
 // every walk of shared/mocap, manual boundaries, statistics.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +18,7 @@ namespace {
 struct Walk {
     const char* path;
     const char* asf;
-    double readme_period_s;   // the README's independently measured gait cycle, 0 if none
+    double readme_period_s;      // the README's independently measured gait cycle, 0 if none
     bool synthetic_first_frame;  // the 2008 cgspeed conversion's added first frame (README "Traps")
 };
 
@@ -175,7 +174,8 @@ TEST_CASE("manual boundaries override automatic ones", "[strides]") {
     const Motion walk = generate_walk(params);
     const WalkPlan plan = plan_walk(params);
     std::vector<int> marks;
-    for (size_t i = 0; i + 1 < plan.stride_start_s.size(); ++i) marks.push_back(int(std::lround(plan.stride_start_s[i] * walk.fps)));
+    for (size_t i = 0; i + 1 < plan.stride_start_s.size(); ++i)
+        marks.push_back(int(std::lround(plan.stride_start_s[i] * walk.fps)));
     const StrideStats stats = stride_statistics(walk, strides_from_boundaries(marks));
     double mean_duration = 0.0, mean_length = 0.0;
     for (int i = 0; i + 1 < params.strides; ++i) {  // the marks give strides - 1 whole strides

@@ -141,8 +141,8 @@ void check_explained(const PcaModel& m, const char* name) {
     CHECK(m.explained.sum() == Approx(1.0).epsilon(1e-9));
     for (Eigen::Index k = 1; k < m.explained.size(); ++k) CHECK(m.explained[k] <= m.explained[k - 1]);
     CHECK((m.sigma.array() > 0.0).all());
-    std::printf("pca %s: %d strides, L %d, lead %d, %d components, explained", name, m.stride_count(), m.length,
-                m.lead, m.component_count());
+    std::printf("pca %s: %d strides, L %d, lead %d, %d components, explained", name, m.stride_count(), m.length, m.lead,
+                m.component_count());
     for (Eigen::Index k = 0; k < std::min<Eigen::Index>(m.explained.size(), 6); ++k)
         std::printf(" %.3f", m.explained[k]);
     std::printf(", bound %.3f; strides", m.mahalanobis_bound);
@@ -252,23 +252,26 @@ void check_synthesis(const Walk& w, const char* name) {
 
     // Seams continuous against the inputs' own frame-to-frame steps.
     const SeamReport seams = seam_steps(w, *r, s.overlap);
-    std::printf("pca %s: 1200 frames in %.1f ms, %zu strides, seam steps over the input p99: %d of %d "
-                "(joint, seam) pairs, worst %.2f x p99\n",
-                name, ms, durations.size(), seams.over, seams.checked, seams.worst_ratio);
+    std::printf(
+        "pca %s: 1200 frames in %.1f ms, %zu strides, seam steps over the input p99: %d of %d "
+        "(joint, seam) pairs, worst %.2f x p99\n",
+        name, ms, durations.size(), seams.over, seams.checked, seams.worst_ratio);
     CHECK(seams.over <= seams.checked / 10);  // at most 10 %: the input's own windows have 1 % above
     CHECK(seams.worst_ratio < 2.0);
 
     // Rotation channels never jump a whole turn or more than twice the inputs' largest step.
     Eigen::RowVectorXd limit = Eigen::RowVectorXd::Zero(w.inputs.front().column_count());
     for (const Texture& t : w.inputs)
-        limit = limit.cwiseMax(2.0 * (t.values.bottomRows(t.frame_count() - 2) - t.values.middleRows(1, t.frame_count() - 2))
-                                         .cwiseAbs()
-                                         .colwise()
-                                         .maxCoeff());
+        limit = limit.cwiseMax(2.0 *
+                               (t.values.bottomRows(t.frame_count() - 2) - t.values.middleRows(1, t.frame_count() - 2))
+                                   .cwiseAbs()
+                                   .colwise()
+                                   .maxCoeff());
     const TextureMatrix steps = (r->values.bottomRows(1199) - r->values.topRows(1199)).cwiseAbs();
     int over = 0;
     for (Eigen::Index c = 0; c < steps.cols(); ++c)
-        if (w.inputs.front().columns[static_cast<size_t>(c)].is_angle) over += (steps.col(c).array() > limit[c] + 1e-9).count();
+        if (w.inputs.front().columns[static_cast<size_t>(c)].is_angle)
+            over += (steps.col(c).array() > limit[c] + 1e-9).count();
     CHECK(over == 0);
 
     // It keeps walking at the input's pace.
@@ -349,7 +352,8 @@ TEST_CASE("pca model of 07_05 reconstructs its strides", "[synth][pca][real]") {
     double mean_length = 0.0;
     for (const Stride& st : w.strides.front()) mean_length += st.length();
     CHECK(m->length == std::lround(mean_length / static_cast<double>(w.strides.front().size())));
-    CHECK(m->lead == static_cast<int>(std::ceil(20.0 * m->length / std::min_element(m->durations.begin(), m->durations.end())[0])));
+    CHECK(m->lead == static_cast<int>(
+                         std::ceil(20.0 * m->length / std::min_element(m->durations.begin(), m->durations.end())[0])));
     check_explained(*m, "07_05");
     check_reconstruction(w, *m);
 
@@ -393,7 +397,7 @@ TEST_CASE("pca on the Bandai walk: model, bound, synthesis", "[synth][pca][real]
     }
     CHECK(farthest <= m->mahalanobis_bound);
     CHECK(farthest > 0.8 * m->mahalanobis_bound);  // the draws use the room they have
-    CHECK(sum_sq / draws > 0.2);                     // not collapsed onto the mean
+    CHECK(sum_sq / draws > 0.2);                   // not collapsed onto the mean
 
     // Fewer components: the bound is over the kept ones.
     Result<PcaModel> two = build_pca_model(w.inputs, w.strides, PcaParams{20, 2});

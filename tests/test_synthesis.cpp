@@ -50,7 +50,8 @@ TEST_CASE("method names round-trip and unknown names are refused") {
 }
 
 TEST_CASE("every method grows a walk from 07_05 and Bandai; cleanup leaves no more skate than the input has") {
-    for (const char* file : {"cmu-bvh/motion-viewer/07_05.bvh", "bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"}) {
+    for (const char* file :
+         {"cmu-bvh/motion-viewer/07_05.bvh", "bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"}) {
         const Motion input = load_walk(file);
         const double input_skate = skate_ratio(input);
         for (Method method : kMethods) {
@@ -100,7 +101,8 @@ TEST_CASE("the facade is deterministic for a seed and differs for another") {
 TEST_CASE("several clips of subject 07 synthesize together; clips of different skeletons do not") {
     std::vector<Motion> clips;
     for (const char* take : {"07_01", "07_02", "07_04", "07_06"})
-        clips.push_back(load_walk(std::string("cmu-amc/mocapPlayer/") + take + "-walk.amc", "cmu-amc/mocapPlayer/07-walk.asf"));
+        clips.push_back(
+            load_walk(std::string("cmu-amc/mocapPlayer/") + take + "-walk.amc", "cmu-amc/mocapPlayer/07-walk.asf"));
     SynthesisSettings s;
     s.method = Method::Tile;
     s.frames = 1500;

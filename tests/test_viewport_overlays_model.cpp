@@ -2,7 +2,6 @@
 // the engine's contacts, stride marks placed on the walker's path, default trail joints and
 // the trail's time window, on CMU 07_05 and on hand-made motions.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "app/model/viewport_overlays.h"
@@ -71,7 +70,8 @@ TEST_CASE("footprints of CMU 07_05 are the engine's contacts, placed under the f
         const Footprint& p = prints[i];
         INFO("footprint " << i << " frames " << p.first << ".." << p.last);
         const FootJoints& foot = p.side == FootSide::Left ? feet->left : feet->right;
-        for (int t = p.first; t <= p.last; ++t) CHECK((p.side == FootSide::Left ? contacts.left : contacts.right)[size_t(t)]);
+        for (int t = p.first; t <= p.last; ++t)
+            CHECK((p.side == FootSide::Left ? contacts.left : contacts.right)[size_t(t)]);
         CHECK(p.position.y == 0.0);  // Y up: on the ground plane
         // Under the planted foot: within 12 cm of the ankle in the middle of the contact.
         const Vec3 ankle = poses.at((p.first + p.last) / 2, foot.ankle).position;

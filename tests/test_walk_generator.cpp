@@ -1,8 +1,7 @@
 // The procedural walk (core/gen/walk_generator.h): skeleton against the real CMU file,
 // channels, continuity, planted feet, near-regular strides, determinism, BVH round trip.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -117,11 +116,13 @@ TEST_CASE("walk skeleton has the CMU joint names and hierarchy", "[walk]") {
     }
 
     const Joint& hips = s.joints[0];
-    CHECK(hips.channels == std::vector<ChannelType>{ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition,
-                                                    ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation});
+    CHECK(hips.channels == std::vector<ChannelType>{ChannelType::Xposition, ChannelType::Yposition,
+                                                    ChannelType::Zposition, ChannelType::Zrotation,
+                                                    ChannelType::Yrotation, ChannelType::Xrotation});
     for (const Joint& j : s.joints) {
         if (j.is_end_site || j.parent < 0) continue;
-        CHECK(j.channels == std::vector<ChannelType>{ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation});
+        CHECK(j.channels ==
+              std::vector<ChannelType>{ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation});
         CHECK(j.rotation_order.name() == "ZYX");
     }
 
@@ -162,7 +163,8 @@ TEST_CASE("walk: channels, frame count, continuity, progression", "[walk]") {
             REQUIRE(std::isfinite(m.frames(f, c)));
             if (f == 0) continue;
             const double step = std::abs(m.frames(f, c) - m.frames(f - 1, c));
-            (rotation ? max_rotation_step : max_position_step) = std::max(rotation ? max_rotation_step : max_position_step, step);
+            (rotation ? max_rotation_step : max_position_step) =
+                std::max(rotation ? max_rotation_step : max_position_step, step);
         }
     }
     CHECK(max_rotation_step < 10.0);
@@ -270,11 +272,11 @@ TEST_CASE("walk: feet are planted in contact and never under the ground", "[walk
             }
         }
     }
-    std::printf("walk feet: %d stances, toe contact frames %d, worst toe speed %.2e cm/s, worst toe drift per "
-                "stance %.2e cm; ankle flat frames %d, worst ankle speed %.3f cm/s; lowest foot joint %.2e cm "
-                "relative to flat\n",
-                stances, toe_contact_frames, worst_toe_speed, worst_toe_drift, ankle_contact_frames, worst_ankle_speed,
-                lowest);
+    std::printf(
+        "walk feet: %d stances, toe contact frames %d, worst toe speed %.2e cm/s, worst toe drift per "
+        "stance %.2e cm; ankle flat frames %d, worst ankle speed %.3f cm/s; lowest foot joint %.2e cm "
+        "relative to flat\n",
+        stances, toe_contact_frames, worst_toe_speed, worst_toe_drift, ankle_contact_frames, worst_ankle_speed, lowest);
     CHECK(stances >= 48);
     CHECK(toe_contact_frames > m.frame_count());  // each foot is down ~60% of the time
     CHECK(ankle_contact_frames > m.frame_count() / 2);
@@ -289,7 +291,8 @@ TEST_CASE("walk: feet are planted in contact and never under the ground", "[walk
     double worst_ik = 0.0;
     for (size_t i = 0; i + 1 < plan.stride_start_s.size(); ++i) {
         const int first = static_cast<int>(std::ceil(plan.stride_start_s[i] * m.fps));
-        const int end = static_cast<int>(std::floor((plan.stride_start_s[i] + 0.2 * plan.stride_duration_s[i]) * m.fps));
+        const int end =
+            static_cast<int>(std::floor((plan.stride_start_s[i] + 0.2 * plan.stride_duration_s[i]) * m.fps));
         for (int f = first; f <= end; ++f)
             worst_ik = std::max(worst_ik, glm::length(track.at(f, right_ankle).position - plan.right_footsteps[i]));
     }

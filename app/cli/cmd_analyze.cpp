@@ -50,8 +50,8 @@ nlohmann::json strides_json(const Motion& motion, const std::vector<int>& bounda
         {"mean_seconds", stats.mean_seconds},
         {"mean_length_m", stats.mean_length_m},
         {"std_length_m", stats.std_length_m},
-        {"autocorrelation_period", {{"found", period.found}, {"frames", period.frames}, {"seconds", period.seconds},
-                                    {"score", period.score}}},
+        {"autocorrelation_period",
+         {{"found", period.found}, {"frames", period.frames}, {"seconds", period.seconds}, {"score", period.score}}},
     };
     if (period.found && stats.count > 0)
         json["period_agreement"] = std::abs(period.frames - stats.mean_frames) / stats.mean_frames;
@@ -67,7 +67,8 @@ nlohmann::json correlation_json(const Motion& motion, int top) {
                          {"b", texture_column_name(motion.skeleton, texture.columns[size_t(p.b)])},
                          {"rho", p.rho}});
     const Eigen::Index n = rho.rows();
-    const double mean_abs = n > 1 ? (rho.cwiseAbs().sum() - static_cast<double>(n)) / static_cast<double>(n * (n - 1)) : 0.0;
+    const double mean_abs =
+        n > 1 ? (rho.cwiseAbs().sum() - static_cast<double>(n)) / static_cast<double>(n * (n - 1)) : 0.0;
     return {{"channels", n}, {"mean_abs_rho", mean_abs}, {"top_pairs", pairs}};
 }
 
@@ -88,8 +89,9 @@ Result<Analysis> analyze(const std::string& file, const Motion& motion, int top)
         {"frames", motion.frame_count()},
         {"fps", motion.fps},
         {"warnings", motion.warnings},
-        {"feet", {{"left", motion.skeleton.joints[size_t(feet->left.ankle)].name},
-                  {"right", motion.skeleton.joints[size_t(feet->right.ankle)].name}}},
+        {"feet",
+         {{"left", motion.skeleton.joints[size_t(feet->left.ankle)].name},
+          {"right", motion.skeleton.joints[size_t(feet->right.ankle)].name}}},
         {"contacts", contacts_json(contacts)},
         {"strides", strides_json(motion, stride_boundaries(contacts))},
         {"correlation", correlation_json(motion, top)},
@@ -136,22 +138,22 @@ Command add_analyze_command(CLI::App& app) {
     command->add_flag("--json", options->json, "Print JSON (an array, one object per file) instead of text");
     command->add_option("--top", options->top, "Most correlated pairs listed (default 5)")->check(CLI::Range(0, 10000));
     return {command, [options]() {
-        nlohmann::json all = nlohmann::json::array();
-        for (const std::string& file : options->clips.files) {
-            Result<Motion> motion = load_motion(file, options->clips.load_options());
-            if (!motion) return report(motion.error());
-            Result<Analysis> analysis = analyze(file, *motion, options->top);
-            if (!analysis) return report(analysis.error());
-            if (options->json) {
-                all.push_back(std::move(analysis->json));
-            } else {
-                print_analysis(analysis->json);
-                print_quality(analysis->metrics);
-            }
-        }
-        if (options->json) fmt::print("{}\n", all.dump(2));
-        return kExitOk;
-    }};
+                nlohmann::json all = nlohmann::json::array();
+                for (const std::string& file : options->clips.files) {
+                    Result<Motion> motion = load_motion(file, options->clips.load_options());
+                    if (!motion) return report(motion.error());
+                    Result<Analysis> analysis = analyze(file, *motion, options->top);
+                    if (!analysis) return report(analysis.error());
+                    if (options->json) {
+                        all.push_back(std::move(analysis->json));
+                    } else {
+                        print_analysis(analysis->json);
+                        print_quality(analysis->metrics);
+                    }
+                }
+                if (options->json) fmt::print("{}\n", all.dump(2));
+                return kExitOk;
+            }};
 }
 
 }  // namespace motex::cli

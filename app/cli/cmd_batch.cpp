@@ -21,8 +21,8 @@
 #include <thread>
 
 #include "app/cli/commands.h"
-#include "app/cli/progress.h"
 #include "app/cli/parameter_flags.h"
+#include "app/cli/progress.h"
 #include "app/cli/quality.h"
 #include "core/io/atomic_file.h"
 #include "core/synth/synthesis.h"
@@ -74,8 +74,10 @@ ProcessMemory process_memory() {
     std::string line;
     while (std::getline(status, line)) {
         const auto kilobytes = [&](const char* key) { return std::atof(line.c_str() + std::strlen(key)) / 1024.0; };
-        if (line.rfind("VmRSS:", 0) == 0) memory.rss_mb = kilobytes("VmRSS:");
-        else if (line.rfind("VmHWM:", 0) == 0) memory.peak_rss_mb = kilobytes("VmHWM:");
+        if (line.rfind("VmRSS:", 0) == 0)
+            memory.rss_mb = kilobytes("VmRSS:");
+        else if (line.rfind("VmHWM:", 0) == 0)
+            memory.peak_rss_mb = kilobytes("VmHWM:");
     }
     return memory;
 }
@@ -84,7 +86,8 @@ ProcessMemory process_memory() {
 
 std::string lower_extension(const fs::path& path) {
     std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
@@ -104,7 +107,8 @@ std::vector<std::string> collect_clips(const std::vector<std::string>& inputs) {
             continue;
         }
         std::vector<std::string> found;
-        const auto options = fs::directory_options::follow_directory_symlink | fs::directory_options::skip_permission_denied;
+        const auto options =
+            fs::directory_options::follow_directory_symlink | fs::directory_options::skip_permission_denied;
         for (fs::recursive_directory_iterator it(input, options, ec), end; !ec && it != end; it.increment(ec))
             if (it->is_regular_file(ec) && is_clip_file(it->path())) found.push_back(it->path().string());
         std::sort(found.begin(), found.end());
@@ -252,7 +256,8 @@ int run_batch(BatchOptions options) {
     }
     const std::vector<std::string> clips = collect_clips(options.inputs);
     if (clips.empty()) {
-        std::fprintf(stderr, "motex-cli batch: error: expected clips (.bvh, .amc, .gltf, .glb) in the inputs, found none\n");
+        std::fprintf(stderr,
+                     "motex-cli batch: error: expected clips (.bvh, .amc, .gltf, .glb) in the inputs, found none\n");
         return kExitBadInput;
     }
     std::error_code ec;
@@ -270,9 +275,10 @@ int run_batch(BatchOptions options) {
         if (first_rss == 0.0) first_rss = row.rss_mb;
         peak = std::max(peak, row.peak_rss_mb);
     }
-    fmt::print("batch: {} clip(s), {} ok, {} failed; RSS after the first clip {:.1f} MB, after the last {:.1f} MB, "
-               "peak {:.1f} MB\n",
-               rows.size(), rows.size() - static_cast<std::size_t>(failed), failed, first_rss, rows.back().rss_mb, peak);
+    fmt::print(
+        "batch: {} clip(s), {} ok, {} failed; RSS after the first clip {:.1f} MB, after the last {:.1f} MB, "
+        "peak {:.1f} MB\n",
+        rows.size(), rows.size() - static_cast<std::size_t>(failed), failed, first_rss, rows.back().rss_mb, peak);
     if (!options.report_csv.empty()) {
         if (Status saved = write_file_atomic(options.report_csv, csv); !saved) return report(saved.error());
         fmt::print("wrote {}\n", options.report_csv);
@@ -286,7 +292,8 @@ Command add_batch_command(CLI::App& app) {
     auto options = std::make_shared<BatchOptions>();
     BatchOptions& o = *options;
     CLI::App* command = app.add_subcommand(
-        "batch", "Synthesize from every clip of folders or files, one output per clip; failures are reported and skipped");
+        "batch",
+        "Synthesize from every clip of folders or files, one output per clip; failures are reported and skipped");
     command->add_option("INPUT", o.inputs, "Clip files and folders (searched recursively for .bvh, .amc, .gltf, .glb)")
         ->required();
     command->add_option("--asf", o.asf, "ASF skeleton for .amc files (default: the single .asf beside each)");
@@ -295,10 +302,12 @@ Command add_batch_command(CLI::App& app) {
     command->add_flag("--keep-rest-frame", o.keep_rest_frame,
                       "Keep a synthetic rest-pose first frame (cgspeed CMU BVH conversions); left out by default");
     o.parameters.add_to(*command);
-    command->add_option("--seconds", o.seconds, "Output length in seconds of each clip's frame rate (instead of --frames)")
+    command
+        ->add_option("--seconds", o.seconds, "Output length in seconds of each clip's frame rate (instead of --frames)")
         ->check(CLI::PositiveNumber)
         ->excludes(o.parameters.option("frames"));
-    command->add_option("--out-dir", o.out_dir, "Folder for the outputs, OUT/<clip name>.<format> (created)")->required();
+    command->add_option("--out-dir", o.out_dir, "Folder for the outputs, OUT/<clip name>.<format> (created)")
+        ->required();
     command->add_option("--format", o.format, "bvh or glb (default bvh)")->check(CLI::IsMember({"bvh", "glb"}));
     command->add_option("--report-csv", o.report_csv,
                         "CSV, one line per clip: frames, skate, coverage, ms, VmRSS and peak RSS after it, error");

@@ -29,10 +29,12 @@ int run_convert(const ConvertOptions& options) {
 
 Command add_convert_command(CLI::App& app) {
     auto options = std::make_shared<ConvertOptions>();
-    CLI::App* command = app.add_subcommand("convert", "Convert a motion to .bvh, .gltf or .glb (chosen by OUT's extension)");
+    CLI::App* command =
+        app.add_subcommand("convert", "Convert a motion to .bvh, .gltf or .glb (chosen by OUT's extension)");
     options->input.add_to(*command);
     command->add_option("OUT", options->output, "Output file: .bvh, .gltf (+ .bin) or .glb")->required();
-    command->add_option("--resample", options->resample_fps, "Output frame rate (rotations interpolated as quaternions)")
+    command
+        ->add_option("--resample", options->resample_fps, "Output frame rate (rotations interpolated as quaternions)")
         ->check(CLI::PositiveNumber);
     return {command, [options]() { return run_convert(*options); }};
 }

@@ -83,10 +83,12 @@ Command add_correlation_command(CLI::App& app) {
         "correlation", "Pearson correlation of every pair of texture channels: top pairs, CSV matrix, PNG heatmap");
     options->input.add_engine_options_to(*command);
     command->add_option("--csv", options->csv, "Write the matrix as CSV (first row and column: channel names)");
-    command->add_option("--png", options->png, "Write the heatmap (rows and columns in texture order; blue -1, red +1)");
+    command->add_option("--png", options->png,
+                        "Write the heatmap (rows and columns in texture order; blue -1, red +1)");
     command->add_flag("--absolute", options->absolute, "Heatmap of |rho| on the sequential map");
     command->add_option("--top", options->top, "How many pairs to print (default 10)")->check(CLI::Range(0, 100000));
-    command->add_option("--cell-pixels", options->cell_pixels, "Pixels per channel in the PNG (default: ~600 px in all)")
+    command
+        ->add_option("--cell-pixels", options->cell_pixels, "Pixels per channel in the PNG (default: ~600 px in all)")
         ->check(CLI::Range(1, 64));
     return {command, [options]() { return run_correlation(*options); }};
 }

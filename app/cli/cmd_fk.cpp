@@ -61,11 +61,14 @@ int run_fk(const FkOptions& options) {
 
 Command add_fk_command(CLI::App& app) {
     auto options = std::make_shared<FkOptions>();
-    CLI::App* command = app.add_subcommand(
-        "fk", "World position of every joint and end site (named <parent>_end) at the given frames, in the file's units and axes");
+    CLI::App* command = app.add_subcommand("fk",
+                                           "World position of every joint and end site (named <parent>_end) at the "
+                                           "given frames, in the file's units and axes");
     options->input.add_to(*command);
-    command->add_option("--frames", options->frames, "Frames, 0 = the file's first: 0,10,20 or 0-100 or 0-500:50")->required();
-    command->add_flag("--json", options->json, "Print JSON: {\"unit\":..., \"frames\":[{\"frame\":0,\"positions\":{...}}]}");
+    command->add_option("--frames", options->frames, "Frames, 0 = the file's first: 0,10,20 or 0-100 or 0-500:50")
+        ->required();
+    command->add_flag("--json", options->json,
+                      "Print JSON: {\"unit\":..., \"frames\":[{\"frame\":0,\"positions\":{...}}]}");
     return {command, [options]() { return run_fk(*options); }};
 }
 

@@ -33,13 +33,16 @@ Command add_generate_walk_command(CLI::App& app) {
     auto options = std::make_shared<GenerateWalkOptions>();
     WalkParams& p = options->params;
     CLI::App* command = app.add_subcommand(
-        "generate-walk", "Write the procedural walk (CMU-like 31-joint skeleton, planted feet) that motex bundles as assets/walk.bvh");
+        "generate-walk",
+        "Write the procedural walk (CMU-like 31-joint skeleton, planted feet) that motex bundles as assets/walk.bvh");
     command->add_option("-o,--output", options->output, "Output file: .bvh, .gltf or .glb")->required();
-    command->add_option("--strides", p.strides, "Number of strides (right touchdown to right touchdown)")->capture_default_str();
+    command->add_option("--strides", p.strides, "Number of strides (right touchdown to right touchdown)")
+        ->capture_default_str();
     command->add_option("--seed", p.seed, "Random seed of the stride-to-stride variation")->capture_default_str();
     command->add_option("--fps", p.fps, "Frame rate")->capture_default_str();
     command->add_option("--stride-length", p.stride_length_m, "Mean stride length, metres")->capture_default_str();
-    command->add_option("--stride-duration", p.stride_duration_s, "Mean stride duration, seconds")->capture_default_str();
+    command->add_option("--stride-duration", p.stride_duration_s, "Mean stride duration, seconds")
+        ->capture_default_str();
     command->add_option("--variation", p.variation, "Coefficient of variation of stride length, duration and arm swing")
         ->capture_default_str();
     command->add_option("--arm-swing", p.arm_swing_deg, "Shoulder swing amplitude, degrees")->capture_default_str();

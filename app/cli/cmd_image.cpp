@@ -42,7 +42,9 @@ Command add_image_command(CLI::App& app) {
     command->add_option("--png", options->png, "Output PNG")->required();
     command->add_flag("--texture", options->texture,
                       "Plot the synthesis texture (root motion as local deltas) instead of the raw channels");
-    command->add_option("--column-pixels", options->column_pixels, "Width of each channel in pixels (default: ~600 px in all)")
+    command
+        ->add_option("--column-pixels", options->column_pixels,
+                     "Width of each channel in pixels (default: ~600 px in all)")
         ->check(CLI::Range(1, 64));
     return {command, [options]() { return run_image(*options); }};
 }

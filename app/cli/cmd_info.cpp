@@ -51,8 +51,8 @@ void print_info_text(const std::string& file, const Motion& m) {
     fmt::print("fps         {:g} (frame time {:.7g} s, duration {:.3f} s)\n", m.fps, m.frame_time(), m.duration());
     fmt::print("joints      {} (+{} end sites)\n", m.skeleton.animated_joint_count(), end_sites);
     fmt::print("channels    {}\n", m.channel_count());
-    fmt::print("unit        {} ({}1 unit = {:.6g} m)\n", m.unit.name, m.unit.detected ? "detected from the skeleton's height; " : "",
-               m.unit.metres_per_unit);
+    fmt::print("unit        {} ({}1 unit = {:.6g} m)\n", m.unit.name,
+               m.unit.detected ? "detected from the skeleton's height; " : "", m.unit.metres_per_unit);
     fmt::print("up axis     {}\n", up_axis_name(m.up_axis));
     fmt::print("joint names {}\n", fmt::join(joint_names(m.skeleton), ", "));
     if (m.warnings.empty()) fmt::print("warnings    none\n");
@@ -63,18 +63,19 @@ void print_info_text(const std::string& file, const Motion& m) {
 
 Command add_info_command(CLI::App& app) {
     auto options = std::make_shared<InfoOptions>();
-    CLI::App* command = app.add_subcommand("info", "Format, frames, frame rate, joints, channels, unit, up axis, warnings");
+    CLI::App* command =
+        app.add_subcommand("info", "Format, frames, frame rate, joints, channels, unit, up axis, warnings");
     options->input.add_to(*command);
     command->add_flag("--json", options->json, "Print JSON instead of text");
     return {command, [options]() {
-        Result<Motion> motion = load_motion(options->input.file, options->input.load_options());
-        if (!motion) return report(motion.error());
-        if (options->json)
-            fmt::print("{}\n", info_json(*motion).dump(2));
-        else
-            print_info_text(options->input.file, *motion);
-        return kExitOk;
-    }};
+                Result<Motion> motion = load_motion(options->input.file, options->input.load_options());
+                if (!motion) return report(motion.error());
+                if (options->json)
+                    fmt::print("{}\n", info_json(*motion).dump(2));
+                else
+                    print_info_text(options->input.file, *motion);
+                return kExitOk;
+            }};
 }
 
 }  // namespace motex::cli

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
-#include "app/cli/progress.h"
 #include "app/cli/parameter_flags.h"
+#include "app/cli/progress.h"
 #include "app/cli/quality.h"
 #include "core/analysis/metrics_json.h"
 #include "core/io/atomic_file.h"
@@ -35,8 +35,9 @@ Result<SynthesisSettings> resolve_settings(const SynthOptions& options, const st
     if (Status set = options.parameters.apply(s); !set) return set.error();
     if (options.seconds > 0.0) s.frames = static_cast<int>(std::lround(options.seconds * clips.front().fps));
     if (!options.boundaries.empty() && options.boundaries.size() != clips.size())
-        return Error{"", 0, 0, fmt::format("expected one --boundaries list per clip ({}), got {}", clips.size(),
-                                           options.boundaries.size())};
+        return Error{"", 0, 0,
+                     fmt::format("expected one --boundaries list per clip ({}), got {}", clips.size(),
+                                 options.boundaries.size())};
     for (std::size_t c = 0; c < options.boundaries.size(); ++c) {
         Result<std::vector<int>> frames = parse_frame_list(options.boundaries[c], clips[c].frame_count());
         if (!frames) return Error{options.clips.files[c], 0, 0, "--boundaries: " + frames.error().message};
@@ -59,7 +60,8 @@ nlohmann::json synth_report(const SynthOptions& options, const SynthesisSettings
     nlohmann::json report = {
         {"parameters", settings_json(settings)},
         {"inputs", inputs},
-        {"output", {{"file", options.output}, {"frames", result.motion.frame_count()}, {"metrics", metrics_json(output)}}},
+        {"output",
+         {{"file", options.output}, {"frames", result.motion.frame_count()}, {"metrics", metrics_json(output)}}},
         {"notes", result.output.notes},
         {"timings_ms", timings},
     };

@@ -1,11 +1,10 @@
 #pragma once
 // motex-cli's commands. Each registers its subcommand and options on the CLI11 app and
 // returns the function that runs it once the arguments are parsed.
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/error.h"
 #include "core/io/motion_file.h"

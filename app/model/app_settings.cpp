@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "app/model/document_state.h"
@@ -23,7 +22,6 @@ constexpr int kMinWindowSide = 100;
 constexpr int kMaxWindowSide = 16384;
 constexpr int kMaxWindowOffset = 100000;
 
-
 // Reads the fields, remembering the first thing that was wrong.
 class Reader {
 public:
@@ -37,8 +35,9 @@ public:
         const auto it = object.find(key);
         if (it == object.end()) return fallback;
         if (!it->is_number_integer() || it->get<long long>() < min || it->get<long long>() > max) {
-            fail("expected " + (where.empty() ? std::string(key) : where + "." + key) + " to be a whole number between " + std::to_string(min) + " and " +
-                 std::to_string(max) + ", got " + it->dump());
+            fail("expected " + (where.empty() ? std::string(key) : where + "." + key) +
+                 " to be a whole number between " + std::to_string(min) + " and " + std::to_string(max) + ", got " +
+                 it->dump());
             return fallback;
         }
         return int(it->get<long long>());
@@ -76,7 +75,8 @@ void read_recent(Reader& r, const json& value, AppSettings& settings) {
     std::vector<std::string> read;
     for (size_t i = 0; i < value.size() && !r.failed(); ++i) {
         std::string path = r.string(value[i], "recent_files[" + std::to_string(i) + "]");
-        if (!r.failed() && path.empty()) r.fail("expected recent_files[" + std::to_string(i) + "] to name a file, got \"\"");
+        if (!r.failed() && path.empty())
+            r.fail("expected recent_files[" + std::to_string(i) + "] to name a file, got \"\"");
         read.push_back(std::move(path));
     }
     // Oldest first through add_recent_file, so the order, repeats and the limit follow one rule.
@@ -128,9 +128,12 @@ std::string default_settings_path() {
     const char* config_home = std::getenv("XDG_CONFIG_HOME");
     const char* home = std::getenv("HOME");
     fs::path folder;
-    if (config_home != nullptr && *config_home != '\0') folder = fs::path(config_home) / "motex";
-    else if (home != nullptr && *home != '\0') folder = fs::path(home) / ".config" / "motex";
-    else folder = fs::current_path();
+    if (config_home != nullptr && *config_home != '\0')
+        folder = fs::path(config_home) / "motex";
+    else if (home != nullptr && *home != '\0')
+        folder = fs::path(home) / ".config" / "motex";
+    else
+        folder = fs::current_path();
     return (folder / "settings.json").string();
 }
 
@@ -146,12 +149,9 @@ std::string settings_json(const AppSettings& settings) {
     }
     json panels = json::object();
     for (const auto& [name, shown] : settings.panels) panels[name] = shown;
-    const json root{{"format", "motex-settings"},
-                    {"version", kSettingsVersion},
-                    {"recent_files", settings.recent_files},
-                    {"window", std::move(window)},
-                    {"panels", std::move(panels)},
-                    {"last_folder", settings.last_folder}};
+    const json root{
+        {"format", "motex-settings"},  {"version", kSettingsVersion}, {"recent_files", settings.recent_files},
+        {"window", std::move(window)}, {"panels", std::move(panels)}, {"last_folder", settings.last_folder}};
     return root.dump(2) + "\n";
 }
 
@@ -163,7 +163,8 @@ Result<AppSettings> parse_settings(std::string_view text, const std::string& pat
         const TextLocation where = location_of(text, e.byte > 0 ? e.byte - 1 : 0);
         return make_error(path, "expected a JSON settings file: " + std::string(e.what()), where.line, where.column);
     }
-    if (!root.is_object()) return make_error(path, "expected a JSON object (motex settings), got " + std::string(root.type_name()));
+    if (!root.is_object())
+        return make_error(path, "expected a JSON object (motex settings), got " + std::string(root.type_name()));
     const auto format = root.find("format");
     if (format == root.end() || !format->is_string() || *format != "motex-settings")
         return make_error(path, "expected \"format\": \"motex-settings\"" +

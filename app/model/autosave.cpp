@@ -11,9 +11,12 @@ std::string default_autosave_path() {
     const char* state_home = std::getenv("XDG_STATE_HOME");
     const char* home = std::getenv("HOME");
     fs::path folder;
-    if (state_home != nullptr && *state_home != '\0') folder = fs::path(state_home) / "motex";
-    else if (home != nullptr && *home != '\0') folder = fs::path(home) / ".local" / "state" / "motex";
-    else folder = fs::current_path();
+    if (state_home != nullptr && *state_home != '\0')
+        folder = fs::path(state_home) / "motex";
+    else if (home != nullptr && *home != '\0')
+        folder = fs::path(home) / ".local" / "state" / "motex";
+    else
+        folder = fs::current_path();
     return (folder / "autosave.motex.json").string();
 }
 

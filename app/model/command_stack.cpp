@@ -19,8 +19,10 @@ void CommandStack::push(std::unique_ptr<Command> command, DocumentState& state) 
         m_commands.pop_front();
         --m_position;
         if (m_has_clean) {
-            if (m_clean == 0) m_has_clean = false;
-            else --m_clean;
+            if (m_clean == 0)
+                m_has_clean = false;
+            else
+                --m_clean;
         }
     }
 }

@@ -47,12 +47,20 @@ public:
     bool can_redo() const { return m_position < m_commands.size(); }
     size_t size() const { return m_commands.size(); }
     size_t position() const { return m_position; }  // commands applied; the rest can be redone
-    std::string name(size_t index) const { return index < m_commands.size() ? m_commands[index]->name() : std::string(); }
+    std::string name(size_t index) const {
+        return index < m_commands.size() ? m_commands[index]->name() : std::string();
+    }
 
     // The current state is the saved one (a project was saved or opened).
-    void mark_clean() { m_clean = m_position; m_has_clean = true; }
+    void mark_clean() {
+        m_clean = m_position;
+        m_has_clean = true;
+    }
     // No state in the history is saved (a recovered autosave).
-    void forget_clean() { m_has_clean = false; ++m_revision; }
+    void forget_clean() {
+        m_has_clean = false;
+        ++m_revision;
+    }
     bool is_clean() const { return m_has_clean && m_clean == m_position; }
     // Bumped on every change of the state through the stack (for caches and autosave).
     unsigned long long revision() const { return m_revision; }

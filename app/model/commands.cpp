@@ -49,8 +49,8 @@ public:
     void revert(DocumentState& s) const override { move(s.clips[m_clip].marks, m_to, m_from); }
     bool merge(const Command& next) override {
         const auto* move_next = dynamic_cast<const MoveMark*>(&next);
-        if (m_drag_id == 0 || move_next == nullptr || move_next->m_drag_id != m_drag_id || move_next->m_clip != m_clip ||
-            move_next->m_from != m_to)
+        if (m_drag_id == 0 || move_next == nullptr || move_next->m_drag_id != m_drag_id ||
+            move_next->m_clip != m_clip || move_next->m_from != m_to)
             return false;
         m_to = move_next->m_to;
         return true;
@@ -81,7 +81,11 @@ private:
 class SetTrim final : public Command {
 public:
     SetTrim(int clip, const ClipState& before, int first, int last)
-        : m_clip(clip), m_before_first(before.trim_first), m_before_last(before.trim_last), m_first(first), m_last(last) {}
+        : m_clip(clip),
+          m_before_first(before.trim_first),
+          m_before_last(before.trim_last),
+          m_first(first),
+          m_last(last) {}
     std::string name() const override {
         return "Trim to " + std::to_string(m_first) + ".." + (m_last < 0 ? std::string("end") : std::to_string(m_last));
     }
@@ -110,7 +114,10 @@ private:
 class SetSynthesis final : public Command {
 public:
     SetSynthesis(std::string parameter, SynthesisSettings before, SynthesisSettings after, int drag_id)
-        : m_parameter(std::move(parameter)), m_before(std::move(before)), m_after(std::move(after)), m_drag_id(drag_id) {}
+        : m_parameter(std::move(parameter)),
+          m_before(std::move(before)),
+          m_after(std::move(after)),
+          m_drag_id(drag_id) {}
     std::string name() const override { return "Set " + m_parameter; }
     void apply(DocumentState& s) const override { s.synthesis = m_after; }
     void revert(DocumentState& s) const override { s.synthesis = m_before; }
@@ -159,7 +166,8 @@ std::unique_ptr<Command> make_remove_mark(int clip, int frame) { return std::mak
 std::unique_ptr<Command> make_move_mark(int clip, int from, int to, int drag_id) {
     return std::make_unique<MoveMark>(clip, from, to, drag_id);
 }
-std::unique_ptr<Command> make_set_marks(const DocumentState& state, int clip, std::vector<int> marks, std::string name) {
+std::unique_ptr<Command> make_set_marks(const DocumentState& state, int clip, std::vector<int> marks,
+                                        std::string name) {
     return std::make_unique<SetMarks>(clip, state.clips[clip].marks, std::move(marks), std::move(name));
 }
 std::unique_ptr<Command> make_set_trim(const DocumentState& state, int clip, int first, int last) {
@@ -168,8 +176,8 @@ std::unique_ptr<Command> make_set_trim(const DocumentState& state, int clip, int
 std::unique_ptr<Command> make_set_in_place(const DocumentState& state, bool in_place) {
     return std::make_unique<SetInPlace>(state.in_place, in_place);
 }
-std::unique_ptr<Command> make_set_synthesis(const DocumentState& state, std::string parameter, SynthesisSettings settings,
-                                            int drag_id) {
+std::unique_ptr<Command> make_set_synthesis(const DocumentState& state, std::string parameter,
+                                            SynthesisSettings settings, int drag_id) {
     return std::make_unique<SetSynthesis>(std::move(parameter), state.synthesis, std::move(settings), drag_id);
 }
 std::unique_ptr<Command> make_open_clip(const DocumentState& state, std::string path) {

@@ -23,8 +23,8 @@ std::unique_ptr<Command> make_set_trim(const DocumentState& state, int clip, int
 std::unique_ptr<Command> make_set_in_place(const DocumentState& state, bool in_place);
 // New synthesis settings after changing `parameter`; consecutive changes of one parameter with
 // the same non-zero `drag_id` merge (a slider drag).
-std::unique_ptr<Command> make_set_synthesis(const DocumentState& state, std::string parameter, SynthesisSettings settings,
-                                            int drag_id = 0);
+std::unique_ptr<Command> make_set_synthesis(const DocumentState& state, std::string parameter,
+                                            SynthesisSettings settings, int drag_id = 0);
 // Makes `path` (normalized) the current clip, appending it to the clips when it is new.
 std::unique_ptr<Command> make_open_clip(const DocumentState& state, std::string path);
 

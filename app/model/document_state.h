@@ -28,7 +28,9 @@ struct DocumentState {
     // Method and parameters. Its `boundaries` is not used here: the marks of each clip are.
     SynthesisSettings synthesis;
 
-    const ClipState* current_clip() const { return current >= 0 && current < int(clips.size()) ? &clips[current] : nullptr; }
+    const ClipState* current_clip() const {
+        return current >= 0 && current < int(clips.size()) ? &clips[current] : nullptr;
+    }
     ClipState* current_clip() { return current >= 0 && current < int(clips.size()) ? &clips[current] : nullptr; }
     // Index of the clip with `path`, or -1.
     int find_clip(const std::string& path) const;

@@ -61,7 +61,8 @@ Status Editor::check_frame(int frame) const {
     const int frames = current_frame_count();
     if (frames == 0) return edit_error("expected an open clip (open PATH) before editing marks or trims");
     if (frame < 0 || frame >= frames)
-        return edit_error("expected a frame between 0 and " + std::to_string(frames - 1) + ", got " + std::to_string(frame));
+        return edit_error("expected a frame between 0 and " + std::to_string(frames - 1) + ", got " +
+                          std::to_string(frame));
     return Ok{};
 }
 

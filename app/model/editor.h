@@ -9,8 +9,8 @@
 
 #include "app/model/command_stack.h"
 #include "app/model/document_state.h"
-#include "app/model/synthesis_job.h"
 #include "app/model/project_file.h"
+#include "app/model/synthesis_job.h"
 #include "core/error.h"
 #include "core/motion.h"
 

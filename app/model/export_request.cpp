@@ -8,9 +8,12 @@ namespace motex::app {
 
 const char* format_extension(ExportFormat format) {
     switch (format) {
-        case ExportFormat::Glb: return ".glb";
-        case ExportFormat::Gltf: return ".gltf";
-        case ExportFormat::Bvh: return ".bvh";
+        case ExportFormat::Glb:
+            return ".glb";
+        case ExportFormat::Gltf:
+            return ".gltf";
+        case ExportFormat::Bvh:
+            return ".bvh";
     }
     return ".glb";
 }
@@ -21,9 +24,12 @@ std::string with_format_extension(const std::string& path, ExportFormat format) 
 }
 
 bool parse_export_source(const std::string& word, ExportSource& out) {
-    if (word == "original") out = ExportSource::Original;
-    else if (word == "synthesized") out = ExportSource::Synthesized;
-    else return false;
+    if (word == "original")
+        out = ExportSource::Original;
+    else if (word == "synthesized")
+        out = ExportSource::Synthesized;
+    else
+        return false;
     return true;
 }
 
@@ -31,7 +37,8 @@ Result<std::string> run_export(const ExportRequest& request, const Editor& edito
     if (request.path.empty()) return make_error("", "expected a file name to export to");
     int frames = 0;
     if (request.source == ExportSource::Synthesized) {
-        if (synthesized == nullptr) return make_error("", "expected a synthesized walk to export: press Synthesize first");
+        if (synthesized == nullptr)
+            return make_error("", "expected a synthesized walk to export: press Synthesize first");
         if (Status saved = save_motion(*synthesized, request.path); !saved) return saved.error();
         frames = synthesized->frame_count();
     } else {

@@ -25,7 +25,8 @@ Result<FolderListing> list_folder(const std::string& folder, const std::function
     FolderListing listing;
     listing.folder = normalized_path(folder.empty() ? "." : folder);
     // lexically_normal keeps a trailing separator ("/walks/"); drop it so names join cleanly.
-    while (listing.folder.size() > 1 && listing.folder.back() == fs::path::preferred_separator) listing.folder.pop_back();
+    while (listing.folder.size() > 1 && listing.folder.back() == fs::path::preferred_separator)
+        listing.folder.pop_back();
     std::error_code ec;
     if (!fs::is_directory(listing.folder, ec)) return make_error(listing.folder, "expected a folder");
     fs::directory_iterator it(listing.folder, fs::directory_options::skip_permission_denied, ec);

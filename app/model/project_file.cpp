@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_file.h"
@@ -89,8 +88,8 @@ public:
         for (size_t i = 0; i < value.size() && !failed(); ++i) {
             out.push_back(integer(value[i], what + "[" + std::to_string(i) + "]", 0, kMaxFrame));
             if (out.size() > 1 && out[out.size() - 2] >= out.back())
-                fail("expected " + what + " in ascending order without repeats, got " + std::to_string(out[out.size() - 2]) +
-                     " before " + std::to_string(out.back()));
+                fail("expected " + what + " in ascending order without repeats, got " +
+                     std::to_string(out[out.size() - 2]) + " before " + std::to_string(out.back()));
         }
         return out;
     }
@@ -151,12 +150,9 @@ std::string project_json(const DocumentState& state, const std::string& path, co
         clips.push_back({{"path", stored_path(clip.path, folder)},
                          {"marks", clip.marks},
                          {"trim", json::array({clip.trim_first, clip.trim_last})}});
-    json root{{"format", "motex-project"},
-              {"version", kProjectVersion},
-              {"current", state.current},
-              {"in_place", state.in_place},
-              {"clips", std::move(clips)},
-              {"synthesis", project_settings_json(state.synthesis)}};
+    json root{{"format", "motex-project"}, {"version", kProjectVersion},
+              {"current", state.current},  {"in_place", state.in_place},
+              {"clips", std::move(clips)}, {"synthesis", project_settings_json(state.synthesis)}};
     if (!autosave_of.empty()) root["autosave_of"] = autosave_of;
     return root.dump(2) + "\n";
 }
@@ -164,7 +160,8 @@ std::string project_json(const DocumentState& state, const std::string& path, co
 Result<ProjectFile> parse_project(std::string_view text, const std::string& path) {
     if (const std::optional<size_t> at = json_too_deep_at(text)) {
         const TextLocation where = location_of(text, *at);
-        return make_error(path, "expected a project file nested at most " + std::to_string(kMaxJsonDepth) + " levels deep",
+        return make_error(path,
+                          "expected a project file nested at most " + std::to_string(kMaxJsonDepth) + " levels deep",
                           where.line, where.column);
     }
     json root;
@@ -177,8 +174,10 @@ Result<ProjectFile> parse_project(std::string_view text, const std::string& path
         return make_error(path, "expected a JSON project file: " + std::string(e.what()));
     }
     Reader r(path);
-    if (!root.is_object()) return make_error(path, "expected a JSON object (a motex project), got " + std::string(root.type_name()));
-    if (const json* format = r.field(root, "format", "the project"); format && (!format->is_string() || *format != "motex-project"))
+    if (!root.is_object())
+        return make_error(path, "expected a JSON object (a motex project), got " + std::string(root.type_name()));
+    if (const json* format = r.field(root, "format", "the project");
+        format && (!format->is_string() || *format != "motex-project"))
         r.fail("expected \"format\": \"motex-project\", got " + format->dump());
     if (const json* version = r.field(root, "version", "the project"); version && !r.failed())
         r.integer(*version, "version", kProjectVersion, kProjectVersion);
@@ -187,7 +186,8 @@ Result<ProjectFile> parse_project(std::string_view text, const std::string& path
     ProjectFile project;
     const fs::path folder = folder_of(path);
     if (const json* clips = r.field(root, "clips", "the project")) {
-        if (!clips->is_array()) r.fail("expected \"clips\" to be an array");
+        if (!clips->is_array())
+            r.fail("expected \"clips\" to be an array");
         else
             for (size_t i = 0; i < clips->size() && !r.failed(); ++i)
                 project.state.clips.push_back(read_clip(r, (*clips)[i], i, folder));

@@ -94,7 +94,8 @@ void SynthesisJob::run() {
 
         lock.lock();
         // A newer request supersedes this one: its result is never shown.
-        if (m_running_id == m_last_id && !control->cancelled()) m_done = SynthesisOutcome{m_running_id, std::move(result), seconds};
+        if (m_running_id == m_last_id && !control->cancelled())
+            m_done = SynthesisOutcome{m_running_id, std::move(result), seconds};
         m_running_id = 0;
         m_running_control.reset();
         m_changed.notify_all();

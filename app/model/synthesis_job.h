@@ -23,7 +23,7 @@ struct SynthesisRequest {
 struct SynthesisOutcome {
     unsigned long long id = 0;  // the request it answers
     Result<SynthesisResult> result = Error{};
-    double seconds = 0.0;       // wall time of the run
+    double seconds = 0.0;  // wall time of the run
 };
 
 class SynthesisJob {
@@ -59,7 +59,7 @@ private:
     unsigned long long m_pending_id = 0;
     unsigned long long m_running_id = 0;  // 0 when idle
     unsigned long long m_last_id = 0;
-    unsigned long long m_taken_id = 0;    // the newest outcome handed out
+    unsigned long long m_taken_id = 0;  // the newest outcome handed out
     std::chrono::steady_clock::time_point m_running_since;
     std::shared_ptr<RunControl> m_running_control;  // of the running request; null when idle
     std::optional<SynthesisOutcome> m_done;

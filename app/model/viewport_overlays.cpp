@@ -22,7 +22,8 @@ Vec3 horizontal(const Vec3& v, const Vec3& up) { return v - glm::dot(v, up) * up
 bool valid_joint(const PoseTrack& poses, int joint) { return joint >= 0 && joint < poses.joint_count(); }
 
 // Mean horizontal position and heel-to-toe direction of one foot over frames first..last.
-Footprint footprint_of(const PoseTrack& poses, const FootJoints& foot, FootSide side, int first, int last, const Vec3& up) {
+Footprint footprint_of(const PoseTrack& poses, const FootJoints& foot, FootSide side, int first, int last,
+                       const Vec3& up) {
     Footprint print{side, first, last, Vec3(0.0), Vec3(0.0)};
     const bool has_toe = valid_joint(poses, foot.toe) && foot.toe != foot.ankle;
     Vec3 direction(0.0);
@@ -81,7 +82,8 @@ int footprint_at(std::span<const Footprint> prints, FootSide side, int frame) {
     return -1;
 }
 
-std::vector<StrideMarkPlace> place_stride_marks(const Motion& motion, const PoseTrack& poses, std::span<const int> marks) {
+std::vector<StrideMarkPlace> place_stride_marks(const Motion& motion, const PoseTrack& poses,
+                                                std::span<const int> marks) {
     std::vector<StrideMarkPlace> places;
     const int frames = std::min(motion.frame_count(), poses.frame_count());
     const int root = root_motion_joint(motion);
@@ -94,7 +96,8 @@ std::vector<StrideMarkPlace> place_stride_marks(const Motion& motion, const Pose
         StrideMarkPlace place;
         place.frame = mark;
         place.position = horizontal(poses.at(mark, root).position, up);
-        Vec3 forward = heading_between(motion, poses, root, std::max(0, mark - half), std::min(frames - 1, mark + half), up);
+        Vec3 forward =
+            heading_between(motion, poses, root, std::max(0, mark - half), std::min(frames - 1, mark + half), up);
         if (forward == Vec3(0.0)) forward = overall;
         if (forward == Vec3(0.0)) forward = Vec3(1.0, 0.0, 0.0);
         place.forward = forward;

@@ -45,7 +45,8 @@ struct StrideMarkPlace {
 
 // One place per mark that lies inside the motion (others are left out), in mark order.
 // The root is core/root_motion.h root_motion_joint (the travelling joint).
-std::vector<StrideMarkPlace> place_stride_marks(const Motion& motion, const PoseTrack& poses, std::span<const int> marks);
+std::vector<StrideMarkPlace> place_stride_marks(const Motion& motion, const PoseTrack& poses,
+                                                std::span<const int> marks);
 
 // The index i of the stride (marks[i] .. marks[i+1]) that frame `frame` lies in, or -1 before
 // the first mark, from the last mark on, or with fewer than two marks. `marks` ascending.

@@ -18,11 +18,15 @@ constexpr double kGroundWindowS = 1.0;
 Vec3 up_vector(UpAxis up) { return up == UpAxis::Z ? Vec3(0.0, 0.0, 1.0) : Vec3(0.0, 1.0, 0.0); }
 
 // round(count) clamped to [1, limit]: a frame rate of 1e300 must not overflow an int.
-int frames_for(double count, int limit) { return static_cast<int>(std::clamp(std::round(count), 1.0, double(std::max(limit, 1)))); }
+int frames_for(double count, int limit) {
+    return static_cast<int>(std::clamp(std::round(count), 1.0, double(std::max(limit, 1))));
+}
 
 bool valid_joint(const PoseTrack& poses, int joint) { return joint >= 0 && joint < poses.joint_count(); }
 
-int usable_frames(const Motion& motion, const PoseTrack& poses) { return std::min(motion.frame_count(), poses.frame_count()); }
+int usable_frames(const Motion& motion, const PoseTrack& poses) {
+    return std::min(motion.frame_count(), poses.frame_count());
+}
 
 std::vector<double> heights_of(const PoseTrack& poses, int joint, int frames, const Vec3& up) {
     std::vector<double> h(static_cast<size_t>(frames));
@@ -32,7 +36,8 @@ std::vector<double> heights_of(const PoseTrack& poses, int joint, int frames, co
 
 // Horizontal speed in m/s by a central difference over about 1/30 s (at least one frame
 // each side), which keeps capture jitter at 120 fps from reading as motion.
-std::vector<double> horizontal_speeds(const Motion& motion, const PoseTrack& poses, int joint, int frames, const Vec3& up) {
+std::vector<double> horizontal_speeds(const Motion& motion, const PoseTrack& poses, int joint, int frames,
+                                      const Vec3& up) {
     std::vector<double> speed(static_cast<size_t>(frames), 0.0);
     if (frames < 2) return speed;
     const int half = frames_for(motion.fps / 60.0, frames);
@@ -71,15 +76,16 @@ std::vector<double> lowest_foot_heights(const Motion& motion, const PoseTrack& p
     const int joints[] = {feet.left.ankle, feet.left.toe, feet.right.ankle, feet.right.toe};
     for (int t = 0; t < frames; ++t)
         for (int j : joints)
-            if (valid_joint(poses, j)) lowest[size_t(t)] = std::min(lowest[size_t(t)], glm::dot(poses.at(t, j).position, up));
+            if (valid_joint(poses, j))
+                lowest[size_t(t)] = std::min(lowest[size_t(t)], glm::dot(poses.at(t, j).position, up));
     return lowest;
 }
 
 // A joint is planted where it is slow and near its planted height: the local floor plus
 // the joint's clearance (an ankle sits some centimetres above the floor even when the
 // sole is flat), the clearance being the low percentile of its height above the floor.
-std::vector<bool> planted_frames(const Motion& motion, const PoseTrack& poses, int joint, const std::vector<double>& ground,
-                                 const ContactParams& params) {
+std::vector<bool> planted_frames(const Motion& motion, const PoseTrack& poses, int joint,
+                                 const std::vector<double>& ground, const ContactParams& params) {
     const int frames = static_cast<int>(ground.size());
     std::vector<bool> planted(static_cast<size_t>(frames), false);
     if (!valid_joint(poses, joint)) return planted;
@@ -128,8 +134,8 @@ void drop_short_runs(std::vector<bool>& flags, int min_length) {
     }
 }
 
-std::vector<bool> foot_contact(const Motion& motion, const PoseTrack& poses, const FootJoints& foot, const std::vector<double>& ground,
-                               const ContactParams& params) {
+std::vector<bool> foot_contact(const Motion& motion, const PoseTrack& poses, const FootJoints& foot,
+                               const std::vector<double>& ground, const ContactParams& params) {
     std::vector<bool> ankle = planted_frames(motion, poses, foot.ankle, ground, params);
     const std::vector<bool> toe = planted_frames(motion, poses, foot.toe, ground, params);
     for (size_t t = 0; t < ankle.size(); ++t) ankle[t] = ankle[t] || toe[t];
@@ -142,11 +148,13 @@ std::vector<bool> foot_contact(const Motion& motion, const PoseTrack& poses, con
 
 double estimate_ground_height(const Motion& motion, const PoseTrack& poses, const Feet& feet) {
     std::vector<double> lowest = lowest_foot_heights(motion, poses, feet, usable_frames(motion, poses));
-    lowest.erase(std::remove_if(lowest.begin(), lowest.end(), [](double h) { return !std::isfinite(h); }), lowest.end());
+    lowest.erase(std::remove_if(lowest.begin(), lowest.end(), [](double h) { return !std::isfinite(h); }),
+                 lowest.end());
     return percentile(std::move(lowest), kGroundPercentile);
 }
 
-FootContacts detect_contacts(const Motion& motion, const PoseTrack& poses, const Feet& feet, const ContactParams& params) {
+FootContacts detect_contacts(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                             const ContactParams& params) {
     FootContacts out;
     const int frames = std::max(0, usable_frames(motion, poses));
     if (!(motion.unit.metres_per_unit > 0.0) || !(motion.fps > 0.0)) {

@@ -16,8 +16,8 @@ struct ContactParams {
 };
 
 struct FootContacts {
-    std::vector<bool> left;   // per frame
-    std::vector<bool> right;  // per frame
+    std::vector<bool> left;      // per frame
+    std::vector<bool> right;     // per frame
     double ground_height = 0.0;  // estimated ground, motion units along the up axis
 };
 

@@ -64,7 +64,8 @@ std::vector<Vec3> foot_velocity(const PoseTrack& poses, const FootJoints& foot, 
     return ankle;
 }
 
-std::vector<double> sliding_correlation(const std::vector<Vec3>& foot, const std::vector<Vec3>& root, int frames, int window) {
+std::vector<double> sliding_correlation(const std::vector<Vec3>& foot, const std::vector<Vec3>& root, int frames,
+                                        int window) {
     std::vector<double> out(size_t(std::max(frames, 0)), 0.0);
     if (foot.empty() || root.empty()) return out;
     const int before = (window - 1) / 2, after = window - 1 - before;

@@ -38,7 +38,8 @@ std::vector<std::string> without_side_marker(const std::string& name, Side side)
     for (const std::string& m : markers) {
         if (name.size() <= m.size()) continue;
         if (name.compare(0, m.size(), m) == 0) out.push_back(name.substr(m.size()));
-        if (name.compare(name.size() - m.size(), m.size(), m) == 0) out.push_back(name.substr(0, name.size() - m.size()));
+        if (name.compare(name.size() - m.size(), m.size(), m) == 0)
+            out.push_back(name.substr(0, name.size() - m.size()));
         // 3ds Max biped ("Bip01 L Foot") and other prefixed rigs: "<prefix><marker><part>".
         for (const char* prefix : {"bip01", "bip001", "biped", "character", "mixamorig"}) {
             const std::string p = std::string(prefix) + m;
@@ -96,7 +97,8 @@ Result<FootJoints> foot_by_override(const Skeleton& skeleton, Side side, const s
                                     const std::string& toe_name) {
     const char* what = side == Side::Left ? "left" : "right";
     const std::optional<int> ankle = skeleton.find(ankle_name);
-    if (!ankle) return make_error("", "expected a joint named " + quote_token(ankle_name) + " for the " + what + " ankle");
+    if (!ankle)
+        return make_error("", "expected a joint named " + quote_token(ankle_name) + " for the " + what + " ankle");
     int toe = -1;
     if (!toe_name.empty()) {
         const std::optional<int> t = skeleton.find(toe_name);
@@ -119,8 +121,10 @@ Result<Feet> feet_from_shape(const Skeleton& skeleton) {
     std::vector<int> leaves;
     for (int j = 0; j < skeleton.joint_count(); ++j)
         if (skeleton.children(j).empty() && skeleton.joints[j].parent >= 0) leaves.push_back(j);
-    if (leaves.size() < 2) return make_error("", "expected two legs ending in feet; the skeleton has fewer than two leaf joints");
-    std::sort(leaves.begin(), leaves.end(), [&](int a, int b) { return glm::dot(rest[a], up) < glm::dot(rest[b], up); });
+    if (leaves.size() < 2)
+        return make_error("", "expected two legs ending in feet; the skeleton has fewer than two leaf joints");
+    std::sort(leaves.begin(), leaves.end(),
+              [&](int a, int b) { return glm::dot(rest[a], up) < glm::dot(rest[b], up); });
     auto mostly_horizontal = [&](int from, int to) {
         const Vec3 bone = rest[to] - rest[from];
         const double vertical = std::abs(glm::dot(bone, up));

@@ -25,7 +25,7 @@ int lowest_foot_joint(const PoseTrack& poses, const FootJoints& foot, int t, con
     if (!ankle) return toe ? foot.toe : -1;
     if (!toe) return foot.ankle;
     return glm::dot(poses.at(t, foot.toe).position, up) < glm::dot(poses.at(t, foot.ankle).position, up) ? foot.toe
-                                                                                                      : foot.ankle;
+                                                                                                         : foot.ankle;
 }
 
 // One foot's lowest joint per step t-1 -> t (T-1 entries): height at t above the ground and
@@ -100,7 +100,9 @@ double weighted_sliding_m(const FootSteps& foot, const SkateParams& params) {
     return sum;
 }
 
-int count_true(const std::vector<bool>& flags) { return static_cast<int>(std::count(flags.begin(), flags.end(), true)); }
+int count_true(const std::vector<bool>& flags) {
+    return static_cast<int>(std::count(flags.begin(), flags.end(), true));
+}
 
 constexpr double kJerkPercentile = 0.99;
 
@@ -154,8 +156,8 @@ Eigen::VectorXd best_window_distances(const Eigen::MatrixXd& a, const Eigen::Mat
     if (starts_a <= 0 || starts_b <= 0) return best;
     const Eigen::VectorXd norms_a = window_sums(a.rowwise().squaredNorm(), n);
     const Eigen::VectorXd norms_b = window_sums(b.rowwise().squaredNorm(), n);
-    const Eigen::Index block = std::clamp<Eigen::Index>(kCoverageBlockDoubles / std::max<Eigen::Index>(b.rows(), 1) - n + 1,
-                                                        1, kCoverageBlockStarts);
+    const Eigen::Index block = std::clamp<Eigen::Index>(
+        kCoverageBlockDoubles / std::max<Eigen::Index>(b.rows(), 1) - n + 1, 1, kCoverageBlockStarts);
     Eigen::MatrixXd cross;
     Eigen::VectorXd window(block);
     for (Eigen::Index i0 = 0; i0 < starts_a; i0 += block) {
@@ -185,7 +187,8 @@ Eigen::RowVectorXd pooled_mean(const std::vector<Texture>& inputs) {
     return count > 0.0 ? Eigen::RowVectorXd(sum / count) : sum;
 }
 
-Eigen::MatrixXd centred_weighted(const TextureMatrix& values, const Eigen::RowVectorXd& mean, const Eigen::RowVectorXd& weights) {
+Eigen::MatrixXd centred_weighted(const TextureMatrix& values, const Eigen::RowVectorXd& mean,
+                                 const Eigen::RowVectorXd& weights) {
     return ((values.rowwise() - mean).array().rowwise() * weights.array()).matrix();
 }
 
@@ -233,13 +236,15 @@ SkatingSteps skating_steps(const Motion& motion, const PoseTrack& poses, const F
     return skating_of(skate_inputs(motion, poses, feet), motion.fps, params);
 }
 
-FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet, const SkateParams& params) {
+FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                             const SkateParams& params) {
     FootSkate out;
     const SkateInputs in = skate_inputs(motion, poses, feet);
     if (!in.valid) return out;
     const SkatingSteps skating = skating_of(in, motion.fps, params);
     const double steps = double(in.frames - 1);
-    for (size_t t = 0; t < skating.left.size(); ++t) out.skating_frames += (skating.left[t] || skating.right[t]) ? 1 : 0;
+    for (size_t t = 0; t < skating.left.size(); ++t)
+        out.skating_frames += (skating.left[t] || skating.right[t]) ? 1 : 0;
     out.ratio = out.skating_frames / steps;
     out.left_ratio = count_true(skating.left) / steps;
     out.right_ratio = count_true(skating.right) / steps;
@@ -288,7 +293,8 @@ std::vector<SeamJerk> seam_jerks(const Jerk& jerk, const std::vector<int>& seam_
     return out;
 }
 
-Result<Coverage> measure_coverage(const Texture& output, const std::vector<Texture>& inputs, const CoverageParams& params) {
+Result<Coverage> measure_coverage(const Texture& output, const std::vector<Texture>& inputs,
+                                  const CoverageParams& params) {
     if (Status ok = check_coverage_inputs(output, inputs, params); !ok) return ok.error();
     const Eigen::RowVectorXd weights = texture_column_weights(inputs);
     const Eigen::RowVectorXd mean = pooled_mean(inputs);

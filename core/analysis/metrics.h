@@ -25,9 +25,9 @@ struct SkateParams {
 };
 
 struct FootSkate {
-    int skating_frames = 0;     // frames where either foot skates (after the box filter)
-    double ratio = 0.0;         // skating_frames / (T - 1)
-    double sliding_mm = 0.0;    // sum over frames and feet of horizontal travel x (2 - 2^(h/H)), / T x 1000
+    int skating_frames = 0;   // frames where either foot skates (after the box filter)
+    double ratio = 0.0;       // skating_frames / (T - 1)
+    double sliding_mm = 0.0;  // sum over frames and feet of horizontal travel x (2 - 2^(h/H)), / T x 1000
     double left_ratio = 0.0, right_ratio = 0.0;
     double left_sliding_mm = 0.0, right_sliding_mm = 0.0;
 };
@@ -75,9 +75,9 @@ struct Jerk {
 Jerk measure_jerk(const PoseTrack& poses, double fps, double metres_per_unit);
 
 struct SeamJerk {
-    int frame = 0;          // the seam's output frame
-    double jerk_m_s3 = 0.0; // max of per_frame over the windows that contain the frame (t in [frame-3, frame])
-    double ratio = 0.0;     // jerk_m_s3 / reference p99 (0 when the reference is not positive)
+    int frame = 0;           // the seam's output frame
+    double jerk_m_s3 = 0.0;  // max of per_frame over the windows that contain the frame (t in [frame-3, frame])
+    double ratio = 0.0;      // jerk_m_s3 / reference p99 (0 when the reference is not positive)
 };
 
 // The jerk at each seam frame, against a reference p99 (the input's). Frames outside the
@@ -96,16 +96,16 @@ std::vector<SeamJerk> seam_jerks(const Jerk& jerk, const std::vector<int>& seam_
 // another slow-walk take of the same subject (07_04) lies at a median 0.11 and a run or a
 // dance beyond 1.
 struct CoverageParams {
-    int window_frames = 30;       // 1..600
+    int window_frames = 30;  // 1..600
     double close_fraction = 0.05;
 };
 
 struct Coverage {
-    double ratio = 0.0;                   // covered windows / all windows, over all inputs
-    std::vector<double> per_input;        // the same per input (0 for an input shorter than the window)
-    int windows = 0;                      // input windows compared
-    double median_distance = 0.0;         // median over input windows of min_j d / (2 S)
-    double threshold = 0.0;               // close_fraction * 2 S, in weighted units squared
+    double ratio = 0.0;             // covered windows / all windows, over all inputs
+    std::vector<double> per_input;  // the same per input (0 for an input shorter than the window)
+    int windows = 0;                // input windows compared
+    double median_distance = 0.0;   // median over input windows of min_j d / (2 S)
+    double threshold = 0.0;         // close_fraction * 2 S, in weighted units squared
 };
 
 // Fails (message "expected ...") when the textures have different columns, there is no
@@ -121,12 +121,12 @@ struct Novelty {
 };
 
 struct StrideMetrics {
-    StrideStats touchdown;  // stride_statistics over the right-foot touchdown strides
+    StrideStats touchdown;        // stride_statistics over the right-foot touchdown strides
     CyclePeriod autocorrelation;  // detect_cycle_period of the frame image
 };
 
 struct MetricsOptions {
-    std::vector<const Motion*> inputs;  // optional: the clips synthesized from (coverage, jerk reference)
+    std::vector<const Motion*> inputs;       // optional: the clips synthesized from (coverage, jerk reference)
     const Provenance* provenance = nullptr;  // optional: novelty
     std::vector<int> seam_frames;            // optional: seam jerk
     double jerk_reference_p99 = 0.0;         // > 0 overrides the inputs' pooled p99
@@ -140,15 +140,15 @@ struct MotionMetrics {
     int frames = 0;
     double fps = 0.0;
     double duration_s = 0.0;
-    std::optional<FootSkate> skate;        // absent when the feet cannot be found
+    std::optional<FootSkate> skate;  // absent when the feet cannot be found
     Jerk jerk;
-    double reference_p99_m_s3 = 0.0;       // the p99 seam ratios are against (0: none)
+    double reference_p99_m_s3 = 0.0;  // the p99 seam ratios are against (0: none)
     std::vector<SeamJerk> seams;
-    std::optional<Coverage> coverage;      // absent without inputs or when they do not fit
-    std::optional<Novelty> novelty;        // absent without provenance
-    StrideMetrics strides;                 // touchdown count 0 when the feet cannot be found
-    std::vector<std::string> notes;        // why a part is absent
-    double elapsed_ms = 0.0;               // time compute_metrics took
+    std::optional<Coverage> coverage;  // absent without inputs or when they do not fit
+    std::optional<Novelty> novelty;    // absent without provenance
+    StrideMetrics strides;             // touchdown count 0 when the feet cannot be found
+    std::vector<std::string> notes;    // why a part is absent
+    double elapsed_ms = 0.0;           // time compute_metrics took
 };
 
 // All metrics of one motion (FK once, feet found once). Never fails: a part that cannot be

@@ -24,9 +24,9 @@ std::vector<Stride> strides_from_boundaries(const std::vector<int>& boundaries);
 std::vector<int> stride_boundaries(const FootContacts& contacts);
 
 struct CyclePeriod {
-    double frames = 0.0;   // the stride period, in frames (sub-frame by parabolic peak fit)
+    double frames = 0.0;  // the stride period, in frames (sub-frame by parabolic peak fit)
     double seconds = 0.0;
-    double score = 0.0;    // normalized autocorrelation at that lag, in [-1, 1]
+    double score = 0.0;  // normalized autocorrelation at that lag, in [-1, 1]
     bool found = false;
 };
 

@@ -5,9 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <span>
-
 #include <glm/gtc/quaternion.hpp>
+#include <span>
 
 namespace motex {
 
@@ -19,15 +18,15 @@ constexpr double kHipHalfWidth = 9.0;
 constexpr double kHipDrop = 6.0;  // hip joint centres below the Hips joint
 constexpr double kThigh = 43.0;
 constexpr double kShin = 42.0;
-constexpr double kAnkleHeight = 8.0;  // ankle joint above the ground when the foot is flat
+constexpr double kAnkleHeight = 8.0;     // ankle joint above the ground when the foot is flat
 const Vec3 kToeOffset(0.0, -6.0, 14.0);  // ankle -> ball of the foot (the ToeBase joint)
 const Vec3 kToeTip(0.0, 0.0, 6.0);       // ball -> toe tip (end site)
 constexpr double kBallHeight = kAnkleHeight - 6.0;
 
 // ---- Gait timing, as fractions of a stride measured from the foot's own touchdown.
-constexpr double kHeelOff = 0.25;  // foot flat until here, then it rolls on the ball
-constexpr double kToeOff = 0.60;   // duty factor of a normal walk
-constexpr double kLeftPhase = 0.5; // the left foot touches down half a stride after the right
+constexpr double kHeelOff = 0.25;   // foot flat until here, then it rolls on the ball
+constexpr double kToeOff = 0.60;    // duty factor of a normal walk
+constexpr double kLeftPhase = 0.5;  // the left foot touches down half a stride after the right
 
 constexpr double kMaxReachFraction = 0.995;  // keeps every knee >= ~11 degrees flexed
 constexpr double kMaxFrames = 200000;
@@ -41,9 +40,7 @@ Quat rot_z(double deg) { return rot(Axis::Z, deg); }
 const Quat kIdentity(1.0, 0.0, 0.0, 0.0);
 
 // The rotation `fraction` of the way from identity to q (q^fraction).
-Quat fraction_of(const Quat& q, double fraction) {
-    return glm::slerp(kIdentity, q.w < 0.0 ? -q : q, fraction);
-}
+Quat fraction_of(const Quat& q, double fraction) { return glm::slerp(kIdentity, q.w < 0.0 ? -q : q, fraction); }
 
 double smoothstep(double x) {
     x = std::clamp(x, 0.0, 1.0);
@@ -191,11 +188,43 @@ void add_arm(Skeleton& s, int chest, double side, const char* prefix, const char
 // Joint indices of walk_skeleton(), in its depth-first order.
 enum J : int {
     kHips = 0,
-    kLHipJoint, kLeftUpLeg, kLeftLeg, kLeftFoot, kLeftToeBase, kLeftToeEnd,
-    kRHipJoint, kRightUpLeg, kRightLeg, kRightFoot, kRightToeBase, kRightToeEnd,
-    kLowerBack, kSpine, kSpine1, kNeck, kNeck1, kHead, kHeadEnd,
-    kLeftShoulder, kLeftArm, kLeftForeArm, kLeftHand, kLeftFingerBase, kLeftHandIndex1, kLeftIndexEnd, kLThumb, kLThumbEnd,
-    kRightShoulder, kRightArm, kRightForeArm, kRightHand, kRightFingerBase, kRightHandIndex1, kRightIndexEnd, kRThumb, kRThumbEnd,
+    kLHipJoint,
+    kLeftUpLeg,
+    kLeftLeg,
+    kLeftFoot,
+    kLeftToeBase,
+    kLeftToeEnd,
+    kRHipJoint,
+    kRightUpLeg,
+    kRightLeg,
+    kRightFoot,
+    kRightToeBase,
+    kRightToeEnd,
+    kLowerBack,
+    kSpine,
+    kSpine1,
+    kNeck,
+    kNeck1,
+    kHead,
+    kHeadEnd,
+    kLeftShoulder,
+    kLeftArm,
+    kLeftForeArm,
+    kLeftHand,
+    kLeftFingerBase,
+    kLeftHandIndex1,
+    kLeftIndexEnd,
+    kLThumb,
+    kLThumbEnd,
+    kRightShoulder,
+    kRightArm,
+    kRightForeArm,
+    kRightHand,
+    kRightFingerBase,
+    kRightHandIndex1,
+    kRightIndexEnd,
+    kRThumb,
+    kRThumbEnd,
     kJointCount
 };
 
@@ -208,7 +237,7 @@ struct Plan {
     std::vector<double> length;    // cm, index i + kPad
     std::vector<double> duration;  // s
     std::vector<double> arm_scale;
-    std::vector<double> start;     // touchdown time of stride i
+    std::vector<double> start;      // touchdown time of stride i
     std::vector<Vec3> right_ankle;  // planted ankle of the right foot at stride i's start
     std::vector<Vec3> left_ankle;   // planted ankle of the left foot half a stride later
     std::vector<double> root_z;     // pelvis forward position at half-stride phases j/2, j + 2 * kPad
@@ -391,7 +420,8 @@ LegSolution solve_leg(const Vec3& hip, const Vec3& ankle, const Vec3& pole) {
     const double d = std::clamp(reach, std::abs(kThigh - kShin) + 1e-6, kThigh + kShin - 1e-9);
     const double cos_hip = std::clamp((kThigh * kThigh + d * d - kShin * kShin) / (2 * kThigh * d), -1.0, 1.0);
     const double sin_hip = std::sqrt(1.0 - cos_hip * cos_hip);
-    const double cos_knee_inner = std::clamp((kThigh * kThigh + kShin * kShin - d * d) / (2 * kThigh * kShin), -1.0, 1.0);
+    const double cos_knee_inner =
+        std::clamp((kThigh * kThigh + kShin * kShin - d * d) / (2 * kThigh * kShin), -1.0, 1.0);
     const Vec3 side = glm::normalize(pole - glm::dot(pole, u) * u);
     const Vec3 thigh_dir = cos_hip * u + sin_hip * side;
     // Thigh frame: X = knee hinge, Y = up the bone (bones point down -Y at rest), Z = X x Y.
@@ -426,8 +456,8 @@ constexpr double kArmAbduction = 8.0;
 
 Quat pelvis_rotation(double phase) {
     const double w = 2.0 * kPi * phase;
-    const double yaw = kPelvisYaw * std::cos(w);                 // right hip forward at right touchdown
-    const double list = -kPelvisList * std::sin(w - 0.3);        // the swing side drops
+    const double yaw = kPelvisYaw * std::cos(w);           // right hip forward at right touchdown
+    const double list = -kPelvisList * std::sin(w - 0.3);  // the swing side drops
     const double tilt = kPelvisTilt * std::cos(2.0 * w - 0.6);
     return rot_y(yaw) * rot_x(tilt) * rot_z(list);
 }
@@ -626,7 +656,8 @@ Motion generate_walk(const WalkParams& params) {
     std::vector<Vec3> previous(size_t(motion.skeleton.joint_count()), Vec3(0.0));
     for (int f = 0; f < frames; ++f) {
         const BodyPose body = pose_at(plan, params, f / params.fps);
-        const std::span<double> row(motion.frames.data() + Eigen::Index(f) * motion.frames.cols(), size_t(motion.frames.cols()));
+        const std::span<double> row(motion.frames.data() + Eigen::Index(f) * motion.frames.cols(),
+                                    size_t(motion.frames.cols()));
         write_frame(motion.skeleton, body, row, previous);
     }
     return motion;

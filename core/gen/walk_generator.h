@@ -20,14 +20,14 @@
 namespace motex {
 
 struct WalkParams {
-    int strides = 24;                 // right-foot touchdown to right-foot touchdown; 1..2000
-    double fps = 120;                 // 10..1000
-    unsigned seed = 1;                // same seed and parameters -> identical frames
-    double stride_length_m = 1.4;     // mean stride length (two steps); 0.5..1.6
-    double stride_duration_s = 1.1;   // mean stride duration; 0.8..2.5
-    double variation = 0.04;          // about the coefficient of variation of stride length, duration, arm swing; 0..0.15
-    double arm_swing_deg = 15.0;      // shoulder swing amplitude (forward/back about the mean); 0..60
-    double step_width_cm = 16.0;      // lateral distance between the left and right footsteps; 0..40
+    int strides = 24;                // right-foot touchdown to right-foot touchdown; 1..2000
+    double fps = 120;                // 10..1000
+    unsigned seed = 1;               // same seed and parameters -> identical frames
+    double stride_length_m = 1.4;    // mean stride length (two steps); 0.5..1.6
+    double stride_duration_s = 1.1;  // mean stride duration; 0.8..2.5
+    double variation = 0.04;      // about the coefficient of variation of stride length, duration, arm swing; 0..0.15
+    double arm_swing_deg = 15.0;  // shoulder swing amplitude (forward/back about the mean); 0..60
+    double step_width_cm = 16.0;  // lateral distance between the left and right footsteps; 0..40
 };
 
 // Ok when `params` is in the documented ranges (and the clip has at most 200000 frames);

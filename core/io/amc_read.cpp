@@ -1,11 +1,10 @@
 // AMC motions of an ASF skeleton: one frame number line, then one line per bone.
-#include "core/io/asf_amc.h"
-
 #include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "core/io/asf_amc.h"
 #include "core/io/asf_amc_internal.h"
 #include "core/io/text_scanner.h"
 
@@ -44,7 +43,8 @@ public:
             }
             if (Status s = read_bone_line(token, where); !s) return s;
         }
-        if (m_frames == 0) return m_in.error("expected at least one frame (a frame number line followed by one line per bone)");
+        if (m_frames == 0)
+            return m_in.error("expected at least one frame (a frame number line followed by one line per bone)");
         if (Status s = check_frame_complete(m_in.location()); !s) return s;
         warn_sequence();
         frame_count = m_frames;
@@ -74,7 +74,8 @@ private:
     }
 
     void warn(TextLocation where, const std::string& message) {
-        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " + message);
+        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                              ": " + message);
     }
 
     Status start_frame(long long number, TextLocation where) {
@@ -100,7 +101,8 @@ private:
         for (int j = 0; j < m_skeleton.joint_count(); ++j) {
             const Joint& joint = m_skeleton.joints[j];
             if (joint.channels.empty() || m_seen_in_frame[j] == m_frames) continue;
-            return m_in.error_at(where, "expected a line for bone " + quote_token(joint.name) + " in frame " + std::to_string(m_frame_number));
+            return m_in.error_at(where, "expected a line for bone " + quote_token(joint.name) + " in frame " +
+                                            std::to_string(m_frame_number));
         }
         return Ok{};
     }
@@ -109,11 +111,13 @@ private:
         if (m_frames == 0) return m_in.error_at(where, "expected a frame number, found " + quote_token(name));
         const auto it = m_bone_joint.find(std::string(name));
         if (it == m_bone_joint.end())
-            return m_in.error_at(where, "expected a bone of the ASF skeleton, found " + quote_token(name) + " (does the AMC belong to this ASF?)");
+            return m_in.error_at(where, "expected a bone of the ASF skeleton, found " + quote_token(name) +
+                                            " (does the AMC belong to this ASF?)");
         const int j = it->second;
         const Joint& joint = m_skeleton.joints[j];
         if (m_seen_in_frame[j] == m_frames)
-            return m_in.error_at(where, "expected each bone once per frame, found " + quote_token(name) + " twice in frame " + std::to_string(m_frame_number));
+            return m_in.error_at(where, "expected each bone once per frame, found " + quote_token(name) +
+                                            " twice in frame " + std::to_string(m_frame_number));
         m_seen_in_frame[j] = m_frames;
         const size_t row = size_t(m_frames - 1) * size_t(m_skeleton.channel_count());
         const size_t count = joint.channels.size();
@@ -122,24 +126,27 @@ private:
             const std::string_view token = m_in.next_token_on_line(&at);
             double value = 0.0;
             if (token.empty())
-                return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) + ", found " + std::to_string(i));
+                return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) +
+                                             ", found " + std::to_string(i));
             if (!parse_double(token, value))
-                return m_in.error_at(at, "expected a number for bone " + quote_token(name) + ", found " + quote_token(token));
+                return m_in.error_at(
+                    at, "expected a number for bone " + quote_token(name) + ", found " + quote_token(token));
             if (is_rotation(joint.channels[i]) && !m_degrees) value = degrees(value);
             (*m_values)[row + size_t(joint.first_column) + i] = value;
         }
         TextLocation at;
         const std::string_view extra = m_in.next_token_on_line(&at);
         if (!extra.empty())
-            return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) + ", found more: " + quote_token(extra));
+            return m_in.error_at(at, "expected " + std::to_string(count) + " values for bone " + quote_token(name) +
+                                         ", found more: " + quote_token(extra));
         return Ok{};
     }
 
     void warn_sequence() {
         if (m_out_of_sequence == 0) return;
-        warn(m_first_gap, "frame numbers are out of sequence at " + std::to_string(m_out_of_sequence) + " place(s) (first: expected " +
-                              std::to_string(m_first_gap_expected) + ", found " + std::to_string(m_first_gap_found) +
-                              "); frames are kept in file order");
+        warn(m_first_gap, "frame numbers are out of sequence at " + std::to_string(m_out_of_sequence) +
+                              " place(s) (first: expected " + std::to_string(m_first_gap_expected) + ", found " +
+                              std::to_string(m_first_gap_found) + "); frames are kept in file order");
     }
 
     TextScanner m_in;
@@ -160,7 +167,8 @@ private:
 }  // namespace
 
 Result<Motion> parse_amc(std::string_view text, const std::string& file, const AsfSkeleton& skeleton, double fps) {
-    if (!(fps > 0.0) || !std::isfinite(fps)) return make_error(file, "expected a positive frame rate, got " + std::to_string(fps));
+    if (!(fps > 0.0) || !std::isfinite(fps))
+        return make_error(file, "expected a positive frame rate, got " + std::to_string(fps));
     if (is_blank_text(text)) return make_error(file, "expected AMC frames, the file is empty");
     if (Status s = reject_binary(text, file); !s) return s.error();
     std::vector<double> values;

@@ -20,7 +20,8 @@ Result<AsfSkeleton> parse_asf(std::string_view text, const std::string& file);
 Result<AsfSkeleton> load_asf(const std::string& path);
 
 // AMC frames for `skeleton`. The frame rate is not in the file; `fps` says it.
-Result<Motion> parse_amc(std::string_view text, const std::string& file, const AsfSkeleton& skeleton, double fps = 120.0);
+Result<Motion> parse_amc(std::string_view text, const std::string& file, const AsfSkeleton& skeleton,
+                         double fps = 120.0);
 Result<Motion> load_amc(const std::string& amc_path, const std::string& asf_path, double fps = 120.0);
 
 }  // namespace motex

@@ -28,8 +28,9 @@ inline Status reject_binary(std::string_view text, const std::string& file) {
             continue;
         }
         if (c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f')
-            return make_error(file, "expected text, found the control byte " + quote_token(text.substr(i, 1)) + " (binary file?)",
-                              line, int(i - line_start) + 1);
+            return make_error(
+                file, "expected text, found the control byte " + quote_token(text.substr(i, 1)) + " (binary file?)",
+                line, int(i - line_start) + 1);
     }
     return Ok{};
 }

@@ -1,11 +1,10 @@
 // ASF skeletons: a raw form first (STYLE.md rule 2), then the Skeleton.
-#include "core/io/asf_amc.h"
-
 #include <array>
 #include <limits>
 #include <optional>
 #include <unordered_map>
 
+#include "core/io/asf_amc.h"
 #include "core/io/asf_amc_internal.h"
 #include "core/io/text_scanner.h"
 
@@ -114,7 +113,8 @@ public:
                 continue;
             }
             if (token.front() != ':')
-                return m_in.error_at(where, "expected a section keyword such as ':bonedata', found " + quote_token(token));
+                return m_in.error_at(where,
+                                     "expected a section keyword such as ':bonedata', found " + quote_token(token));
             if (Status s = read_section(token, where); !s) return s;
         }
         return Ok{};
@@ -141,7 +141,8 @@ private:
     }
 
     void warn(TextLocation where, const std::string& message) {
-        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) + ": " + message);
+        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
+                              ": " + message);
     }
 
     // Lines up to the next ':' keyword.
@@ -169,7 +170,8 @@ private:
         TextLocation where;
         const std::string_view token = m_in.next_token_on_line(&where);
         if (token.empty()) return m_in.error_at(where, "expected " + what + ", found the end of the line");
-        if (!parse_double(token, out)) return m_in.error_at(where, "expected " + what + ", found " + quote_token(token));
+        if (!parse_double(token, out))
+            return m_in.error_at(where, "expected " + what + ", found " + quote_token(token));
         return Ok{};
     }
 
@@ -182,7 +184,9 @@ private:
     Status expect_line_end(const std::string& after) {
         TextLocation where;
         const std::string_view token = m_in.next_token_on_line(&where);
-        if (!token.empty()) return m_in.error_at(where, "expected the end of the line after " + after + ", found " + quote_token(token));
+        if (!token.empty())
+            return m_in.error_at(where,
+                                 "expected the end of the line after " + after + ", found " + quote_token(token));
         return Ok{};
     }
 
@@ -262,11 +266,13 @@ private:
             const std::string_view token = m_in.next_token_on_line(&where);
             if (token.empty()) return Ok{};
             if (lower(token) == "l")
-                return m_in.error_at(where, "expected a rotation or translation dof; 'l' (bone length change) is not supported");
+                return m_in.error_at(
+                    where, "expected a rotation or translation dof; 'l' (bone length change) is not supported");
             const std::optional<ChannelType> dof = parse_dof(token);
             if (!dof) return m_in.error_at(where, "expected " + what + ", found " + quote_token(token));
             for (ChannelType c : out)
-                if (c == *dof) return m_in.error_at(where, "expected each dof once, found " + quote_token(token) + " twice");
+                if (c == *dof)
+                    return m_in.error_at(where, "expected each dof once, found " + quote_token(token) + " twice");
             out.push_back(*dof);
         }
     }
@@ -275,7 +281,8 @@ private:
         m_in.skip_line();
         TextLocation where;
         for (std::string_view key = next_keyword(where); !key.empty(); key = next_keyword(where)) {
-            if (lower(key) != "begin") return m_in.error_at(where, "expected 'begin' of a bone, found " + quote_token(key));
+            if (lower(key) != "begin")
+                return m_in.error_at(where, "expected 'begin' of a bone, found " + quote_token(key));
             if (Status s = expect_line_end("'begin'"); !s) return s;
             RawBone bone;
             bone.where = where;
@@ -320,7 +327,8 @@ private:
             if (Status s = read_axis_order(bone.axis_order); !s) return s;
         } else if (k == "dof") {
             // Each limit belongs to the dof at its place: a second dof line would orphan them.
-            if (!bone.limits.empty()) return m_in.error_at(where, "expected 'dof' before 'limits', found another 'dof' after them");
+            if (!bone.limits.empty())
+                return m_in.error_at(where, "expected 'dof' before 'limits', found another 'dof' after them");
             if (Status s = read_dofs(bone.dofs, "a dof such as rx or tz"); !s) return s;
             return Ok{};
         } else if (k == "limits") {
@@ -455,12 +463,17 @@ private:
     Status link_children() {
         for (const HierarchyLine& line : m_raw.hierarchy) {
             const std::optional<int> parent = lookup(line.parent.name);
-            if (!parent) return error_at(line.parent.where, "expected a bone of ':bonedata' or 'root', found " + quote_token(line.parent.name));
+            if (!parent)
+                return error_at(line.parent.where,
+                                "expected a bone of ':bonedata' or 'root', found " + quote_token(line.parent.name));
             for (const NamedAt& child : line.children) {
                 const std::optional<int> c = lookup(child.name);
                 if (!c || *c == kRoot)
-                    return error_at(child.where, "expected a bone of ':bonedata' as a child, found " + quote_token(child.name));
-                if (m_has_parent[*c]) return error_at(child.where, "expected one parent per bone, bone " + quote_token(child.name) + " has a second");
+                    return error_at(child.where,
+                                    "expected a bone of ':bonedata' as a child, found " + quote_token(child.name));
+                if (m_has_parent[*c])
+                    return error_at(child.where,
+                                    "expected one parent per bone, bone " + quote_token(child.name) + " has a second");
                 m_has_parent[*c] = true;
                 (*parent == kRoot ? m_root_children : m_children[*parent]).push_back(*c);
             }
@@ -538,8 +551,9 @@ private:
         for (size_t b = 0; b < m_raw.bones.size(); ++b) {
             if (m_reached[b]) continue;
             const RawBone& bone = m_raw.bones[b];
-            m_warnings.push_back(m_file + ":" + std::to_string(bone.where.line) + ":" + std::to_string(bone.where.column) + ": bone " +
-                                 quote_token(bone.name) + " is not connected to the root in ':hierarchy'; ignored");
+            m_warnings.push_back(m_file + ":" + std::to_string(bone.where.line) + ":" +
+                                 std::to_string(bone.where.column) + ": bone " + quote_token(bone.name) +
+                                 " is not connected to the root in ':hierarchy'; ignored");
         }
     }
 

@@ -1,12 +1,12 @@
 #include "core/io/atomic_file.h"
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -42,7 +42,8 @@ pid_t temp_owner(const std::string& name, const std::string& prefix) {
     if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return 0;
     long pid = 0;
     size_t i = prefix.size();
-    for (; i < name.size() && name[i] >= '0' && name[i] <= '9' && pid < 1'000'000'000L; ++i) pid = pid * 10 + (name[i] - '0');
+    for (; i < name.size() && name[i] >= '0' && name[i] <= '9' && pid < 1'000'000'000L; ++i)
+        pid = pid * 10 + (name[i] - '0');
     if (i == prefix.size() || i >= name.size() || name[i] != '-') return 0;
     return static_cast<pid_t>(pid);
 }

@@ -110,7 +110,8 @@ private:
     Status read_hierarchy() {
         TextLocation at;
         std::string_view token = m_scan.next_token(&at);
-        if (!equals_ignore_case(token, "HIERARCHY")) return m_scan.error_at(at, "expected HIERARCHY, found " + describe(token));
+        if (!equals_ignore_case(token, "HIERARCHY"))
+            return m_scan.error_at(at, "expected HIERARCHY, found " + describe(token));
         std::vector<int> open;
         for (;;) {
             token = m_scan.next_token(&at);
@@ -136,19 +137,23 @@ private:
                 if (Status s = read_end_site(current); !s) return s;
             } else if (token == "}") {
                 if (!m_raw->joints[current].has_offset)
-                    return m_scan.error_at(at, "expected OFFSET in joint '" + m_raw->joints[current].name + "' before '}'");
+                    return m_scan.error_at(at,
+                                           "expected OFFSET in joint '" + m_raw->joints[current].name + "' before '}'");
                 open.pop_back();
             } else if (equals_ignore_case(token, "ROOT") || equals_ignore_case(token, "MOTION") || token.empty()) {
-                return m_scan.error_at(at, "expected '}' to close joint '" + m_raw->joints[current].name + "', found " + describe(token));
+                return m_scan.error_at(
+                    at, "expected '}' to close joint '" + m_raw->joints[current].name + "', found " + describe(token));
             } else {
-                return m_scan.error_at(at, "expected OFFSET, CHANNELS, JOINT, End Site or '}', found " + describe(token));
+                return m_scan.error_at(at,
+                                       "expected OFFSET, CHANNELS, JOINT, End Site or '}', found " + describe(token));
             }
         }
     }
 
     Status finish_hierarchy(TextLocation motion_at) {
         for (const RawJoint& j : m_raw->joints) m_raw->channel_count += static_cast<int>(j.channels.size());
-        if (m_raw->channel_count == 0) return m_scan.error_at(motion_at, "expected at least one channel in the hierarchy");
+        if (m_raw->channel_count == 0)
+            return m_scan.error_at(motion_at, "expected at least one channel in the hierarchy");
         return Ok{};
     }
 
@@ -164,7 +169,8 @@ private:
         }
         if (name.empty()) return m_scan.error_at(name_at, std::string("expected a joint name after ") + keyword);
         if (!m_names.insert(std::string(name)).second)
-            return m_scan.error_at(name_at, "expected a unique joint name, found " + quote_token(name) + " a second time");
+            return m_scan.error_at(name_at,
+                                   "expected a unique joint name, found " + quote_token(name) + " a second time");
         if (!brace_on_line)
             if (Status s = expect_open_brace(std::string(keyword) + " " + quote_token(name)); !s) return s;
         RawJoint joint;
@@ -191,7 +197,8 @@ private:
 
     Status read_offset(int joint, TextLocation keyword_at) {
         RawJoint& j = m_raw->joints[joint];
-        if (j.has_offset) return m_scan.error_at(keyword_at, "expected one OFFSET per joint, found a second in '" + j.name + "'");
+        if (j.has_offset)
+            return m_scan.error_at(keyword_at, "expected one OFFSET per joint, found a second in '" + j.name + "'");
         for (int k = 0; k < 3; ++k)
             if (Status s = read_number(j.offset[k]); !s) return s;
         j.has_offset = true;
@@ -201,19 +208,24 @@ private:
     Status read_channels(int joint, TextLocation keyword_at) {
         RawJoint& j = m_raw->joints[joint];
         if (j.has_channels)
-            return m_scan.error_at(keyword_at, "expected one CHANNELS line per joint, found a second in '" + j.name + "'");
+            return m_scan.error_at(keyword_at,
+                                   "expected one CHANNELS line per joint, found a second in '" + j.name + "'");
         TextLocation at;
         const std::string_view count_token = m_scan.next_token(&at);
         long long count = 0;
-        if (!parse_int(count_token, count)) return m_scan.error_at(at, "expected a channel count, found " + describe(count_token));
+        if (!parse_int(count_token, count))
+            return m_scan.error_at(at, "expected a channel count, found " + describe(count_token));
         if (count < 0 || count > kMaxChannelsPerJoint)
             return m_scan.error_at(at, "expected 0 to 6 channels, found " + std::string(count_token));
         for (long long i = 0; i < count; ++i) {
             const std::string_view token = m_scan.next_token(&at);
             const std::optional<ChannelType> channel = parse_channel_name(token);
-            if (!channel) return m_scan.error_at(at, std::string("expected a channel name (") + kChannelList + "), found " + describe(token));
+            if (!channel)
+                return m_scan.error_at(
+                    at, std::string("expected a channel name (") + kChannelList + "), found " + describe(token));
             if (std::find(j.channels.begin(), j.channels.end(), *channel) != j.channels.end())
-                return m_scan.error_at(at, "expected distinct channels, found " + quote_token(token) + " twice in '" + j.name + "'");
+                return m_scan.error_at(
+                    at, "expected distinct channels, found " + quote_token(token) + " twice in '" + j.name + "'");
             j.channels.push_back(*channel);
         }
         j.has_channels = true;
@@ -230,7 +242,8 @@ private:
             rest = trim_blanks(rest.substr(0, rest.size() - 1));
             brace_on_line = true;
         }
-        if (!equals_ignore_case(rest, "Site")) return m_scan.error_at(site_at, "expected 'Site' after End, found " + describe(rest));
+        if (!equals_ignore_case(rest, "Site"))
+            return m_scan.error_at(site_at, "expected 'Site' after End, found " + describe(rest));
         if (!brace_on_line)
             if (Status s = expect_open_brace("End Site"); !s) return s;
         RawJoint site;
@@ -247,7 +260,8 @@ private:
                 break;
             } else {
                 return m_scan.error_at(at, std::string(site.has_offset ? "expected '}'" : "expected OFFSET") +
-                                               " in the End Site of '" + m_raw->joints[parent].name + "', found " + describe(token));
+                                               " in the End Site of '" + m_raw->joints[parent].name + "', found " +
+                                               describe(token));
             }
         }
         m_raw->joints.push_back(std::move(site));
@@ -284,14 +298,16 @@ private:
         if (m_scan.at_line_end()) return Ok{};
         TextLocation at;
         const std::string_view token = m_scan.next_token_on_line(&at);
-        return m_scan.error_at(at, std::string("expected the end of the line after ") + after + ", found " + describe(token));
+        return m_scan.error_at(
+            at, std::string("expected the end of the line after ") + after + ", found " + describe(token));
     }
 
     Status read_motion_header() {
         TextLocation at;
         std::string_view glued;
         std::string_view token = m_scan.next_token(&at);
-        if (!read_label(token, "Frames:", glued)) return m_scan.error_at(at, "expected 'Frames:', found " + describe(token));
+        if (!read_label(token, "Frames:", glued))
+            return m_scan.error_at(at, "expected 'Frames:', found " + describe(token));
         token = label_value(glued, at);
         if (!parse_int(token, m_declared_frames) || m_declared_frames < 0)
             return m_scan.error_at(at, "expected a frame count, found " + describe(token));
@@ -326,7 +342,8 @@ private:
                 const std::string_view token = m_scan.next_token_on_line(&at);
                 if (token.empty()) break;
                 double value = 0.0;
-                if (!parse_double(token, value)) return m_scan.error_at(at, "expected a number, found " + quote_token(token));
+                if (!parse_double(token, value))
+                    return m_scan.error_at(at, "expected a number, found " + quote_token(token));
                 if (++found == channels + 1) first_extra = at;
                 if (found <= channels) m_raw->values.push_back(value);
             }
@@ -345,7 +362,8 @@ private:
     Status check_declared_frames(size_t max_rows) {
         const long long rows = m_raw->rows;
         if (m_declared_frames == rows) return Ok{};
-        const std::string counts = std::to_string(m_declared_frames) + " frames but the file holds " + std::to_string(rows) + " rows";
+        const std::string counts =
+            std::to_string(m_declared_frames) + " frames but the file holds " + std::to_string(rows) + " rows";
         if (static_cast<unsigned long long>(m_declared_frames) > max_rows)
             return m_scan.error_at(m_declared_frames_at, "expected a frame count the data can hold, found " + counts);
         m_raw->warnings.push_back(m_scan.file() + ":" + std::to_string(m_declared_frames_at.line) + ":" +
@@ -406,14 +424,17 @@ Result<Motion> build_motion(RawBvh& raw, const std::string& file) {
     motion.source_format = "bvh";
     motion.warnings = std::move(raw.warnings);
     motion.unwrap_angles();
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(file, "expected a consistent motion: " + problem);
+    if (std::string problem = motion.validate(); !problem.empty())
+        return make_error(file, "expected a consistent motion: " + problem);
     return motion;
 }
 
 // ---------------------------------------------------------------------------------------
 // Writing.
 
-void append_chars(std::string& out, const char* first, const char* last) { out.append(first, static_cast<size_t>(last - first)); }
+void append_chars(std::string& out, const char* first, const char* last) {
+    out.append(first, static_cast<size_t>(last - first));
+}
 
 // Shortest text that reads back as exactly `v`, without exponent, at least 6 decimals.
 void append_exact(std::string& out, double v) {
@@ -508,14 +529,16 @@ private:
             stack.push_back({step.joint, step.depth, true});
             if (end_site) continue;
             const std::vector<int>& children = m_children[step.joint];
-            for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back({*it, step.depth + 1, false});
+            for (auto it = children.rbegin(); it != children.rend(); ++it)
+                stack.push_back({*it, step.depth + 1, false});
         }
     }
 
     // Writes the joint's header, OFFSET and CHANNELS; true for an End Site (no children).
     bool open_joint(int index, int depth) {
         const Joint& joint = m_motion.skeleton.joints[index];
-        const bool end_site = joint.is_end_site && joint.channels.empty() && m_children[index].empty() && joint.parent >= 0;
+        const bool end_site =
+            joint.is_end_site && joint.channels.empty() && m_children[index].empty() && joint.parent >= 0;
         append_indent(m_out, depth);
         if (end_site) {
             m_out += "End Site\n";
@@ -599,7 +622,8 @@ Status check_bvh_writable(const Motion& motion) {
     if (std::string problem = motion.validate(); !problem.empty()) return engine_error(problem);
     for (const Joint& joint : motion.skeleton.joints) {
         if (!is_identity(joint.axis))
-            return engine_error("joint '" + joint.name + "' has a non-identity axis (bake it into the rotation channels first)");
+            return engine_error("joint '" + joint.name +
+                                "' has a non-identity axis (bake it into the rotation channels first)");
         if (!joint.is_end_site || !joint.channels.empty())
             if (Status s = check_joint_name(joint.name); !s) return s;
         if (joint.channels.size() > size_t(kMaxChannelsPerJoint))

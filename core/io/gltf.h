@@ -9,9 +9,9 @@
 namespace motex {
 
 struct GltfImportOptions {
-    double fps = 30.0;     // the animation is sampled at this rate
-    int animation = 0;     // which animation
-    int skin = 0;          // which skin's joints form the skeleton
+    double fps = 30.0;  // the animation is sampled at this rate
+    int animation = 0;  // which animation
+    int skin = 0;       // which skin's joints form the skeleton
 };
 
 Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& options = {});

@@ -1,8 +1,5 @@
 // glTF 2.0 import (skin + animation -> Skeleton + frame image) through tinygltf; the export
 // is gltf_write.cpp. These two are the only files that include tinygltf.
-#include "core/io/gltf.h"
-
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -12,10 +9,12 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/fk.h"
 #include "core/io/atomic_file.h"
+#include "core/io/gltf.h"
 #include "core/io/json_limits.h"
 #include "core/io/text_scanner.h"
 
@@ -57,8 +56,8 @@ Quat shortest_slerp(const Quat& a, Quat b, double t) {
     return glm::normalize(a * (std::sin((1.0 - t) * theta) / sin_theta) + b * (std::sin(t * theta) / sin_theta));
 }
 
-constexpr double kScaleTolerance = 1e-3;     // relative departure from unit scale we ignore silently
-constexpr double kMovingTolerance = 1e-5;    // translation change (file units) that counts as animated
+constexpr double kScaleTolerance = 1e-3;   // relative departure from unit scale we ignore silently
+constexpr double kMovingTolerance = 1e-5;  // translation change (file units) that counts as animated
 constexpr long long kMaxSampledFrames = 10'000'000;
 // Sampled joint transforms (frames x joints): about 100 bytes each while importing, so this
 // bounds the import near 1.7 GB however long and wide a two-key animation claims to be.
@@ -101,7 +100,8 @@ NodeTrs decompose_matrix(const std::vector<double>& m) {
 NodeTrs rest_trs(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) return decompose_matrix(node.matrix);
     NodeTrs trs;
-    if (node.translation.size() == 3) trs.translation = Vec3(node.translation[0], node.translation[1], node.translation[2]);
+    if (node.translation.size() == 3)
+        trs.translation = Vec3(node.translation[0], node.translation[1], node.translation[2]);
     if (node.rotation.size() == 4)
         trs.rotation = glm::normalize(Quat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
     if (node.scale.size() == 3) trs.scale = Vec3(node.scale[0], node.scale[1], node.scale[2]);
@@ -112,7 +112,8 @@ NodeTrs rest_trs(const tinygltf::Node& node) {
 // element. Its errors name no file: parse_gltf puts the path on every model error.
 Status read_accessor(const tinygltf::Model& model, int index, int components, std::vector<double>& out) {
     const std::string name = "accessor " + std::to_string(index);
-    if (index < 0 || index >= static_cast<int>(model.accessors.size())) return model_error("expected an accessor index, got " + std::to_string(index));
+    if (index < 0 || index >= static_cast<int>(model.accessors.size()))
+        return model_error("expected an accessor index, got " + std::to_string(index));
     const tinygltf::Accessor& accessor = model.accessors[index];
     if (accessor.sparse.isSparse) return model_error(name + ": sparse accessors are not supported");
     if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(accessor.type)) != components)
@@ -124,7 +125,8 @@ Status read_accessor(const tinygltf::Model& model, int index, int components, st
     if (accessor.bufferView < 0 || accessor.bufferView >= static_cast<int>(model.bufferViews.size()))
         return model_error(name + ": expected a buffer view");
     const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) return model_error(name + ": expected a buffer");
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
+        return model_error(name + ": expected a buffer");
     const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
 
     const size_t element_size = size_t(component_size) * size_t(components);
@@ -145,12 +147,35 @@ Status read_accessor(const tinygltf::Model& model, int index, int components, st
             const unsigned char* p = base + e * stride + size_t(c) * size_t(component_size);
             double v = 0.0;
             switch (accessor.componentType) {
-                case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); v = f; break; }
-                case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t i; std::memcpy(&i, p, 1); v = std::max(i / 127.0, -1.0); break; }
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p / 255.0; break;
-                case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t i; std::memcpy(&i, p, 2); v = std::max(i / 32767.0, -1.0); break; }
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t i; std::memcpy(&i, p, 2); v = i / 65535.0; break; }
-                default: return model_error(name + ": unsupported component type");
+                case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                    float f;
+                    std::memcpy(&f, p, 4);
+                    v = f;
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                    int8_t i;
+                    std::memcpy(&i, p, 1);
+                    v = std::max(i / 127.0, -1.0);
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                    v = *p / 255.0;
+                    break;
+                case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                    int16_t i;
+                    std::memcpy(&i, p, 2);
+                    v = std::max(i / 32767.0, -1.0);
+                    break;
+                }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                    uint16_t i;
+                    std::memcpy(&i, p, 2);
+                    v = i / 65535.0;
+                    break;
+                }
+                default:
+                    return model_error(name + ": unsupported component type");
             }
             if (!std::isfinite(v)) return model_error(name + ": expected finite numbers");
             out[e * size_t(components) + size_t(c)] = v;
@@ -189,7 +214,8 @@ std::vector<double> evaluate_track(const Track& track, double time) {
 
     std::vector<double> out(static_cast<size_t>(n));
     if (cubic) {
-        const std::vector<double> v0 = value_at(k, 1), b0 = value_at(k, 2), a1 = value_at(k + 1, 0), v1 = value_at(k + 1, 1);
+        const std::vector<double> v0 = value_at(k, 1), b0 = value_at(k, 2), a1 = value_at(k + 1, 0),
+                                  v1 = value_at(k + 1, 1);
         const double s2 = s * s, s3 = s2 * s;
         for (int i = 0; i < n; ++i)
             out[i] = (2 * s3 - 3 * s2 + 1) * v0[i] + dt * (s3 - 2 * s2 + s) * b0[i] + (-2 * s3 + 3 * s2) * v1[i] +
@@ -207,14 +233,18 @@ std::vector<double> evaluate_track(const Track& track, double time) {
 
 void apply_track_value(const Track& track, const std::vector<double>& v, NodeTrs& trs) {
     switch (track.path) {
-        case TrsPath::Translation: trs.translation = Vec3(v[0], v[1], v[2]); break;
+        case TrsPath::Translation:
+            trs.translation = Vec3(v[0], v[1], v[2]);
+            break;
         case TrsPath::Rotation: {
             const Quat q(v[3], v[0], v[1], v[2]);
             const double length = glm::length(q);
             if (length > 1e-12) trs.rotation = q / length;
             break;
         }
-        case TrsPath::Scale: trs.scale = Vec3(v[0], v[1], v[2]); break;
+        case TrsPath::Scale:
+            trs.scale = Vec3(v[0], v[1], v[2]);
+            break;
     }
 }
 
@@ -224,10 +254,14 @@ Status read_tracks(const tinygltf::Model& model, const tinygltf::Animation& anim
         const tinygltf::AnimationChannel& channel = animation.channels[c];
         const std::string where = "animation channel " + std::to_string(c);
         Track track;
-        if (channel.target_path == "translation") track.path = TrsPath::Translation;
-        else if (channel.target_path == "rotation") track.path = TrsPath::Rotation;
-        else if (channel.target_path == "scale") track.path = TrsPath::Scale;
-        else continue;
+        if (channel.target_path == "translation")
+            track.path = TrsPath::Translation;
+        else if (channel.target_path == "rotation")
+            track.path = TrsPath::Rotation;
+        else if (channel.target_path == "scale")
+            track.path = TrsPath::Scale;
+        else
+            continue;
         if (channel.target_node < 0 || channel.target_node >= static_cast<int>(model.nodes.size()))
             return model_error(where + ": expected a target node index, got " + std::to_string(channel.target_node));
         if (channel.sampler < 0 || channel.sampler >= static_cast<int>(animation.samplers.size()))
@@ -236,14 +270,16 @@ Status read_tracks(const tinygltf::Model& model, const tinygltf::Animation& anim
         track.node = channel.target_node;
         track.interpolation = sampler.interpolation.empty() ? "LINEAR" : sampler.interpolation;
         if (track.interpolation != "LINEAR" && track.interpolation != "STEP" && track.interpolation != "CUBICSPLINE")
-            return model_error(where + ": expected interpolation LINEAR, STEP or CUBICSPLINE, got " + quote_token(track.interpolation));
+            return model_error(where + ": expected interpolation LINEAR, STEP or CUBICSPLINE, got " +
+                               quote_token(track.interpolation));
         if (Status s = read_accessor(model, sampler.input, 1, track.times); !s)
             return model_error(where + " input: " + s.error().message);
         if (Status s = read_accessor(model, sampler.output, track.width(), track.values); !s)
             return model_error(where + " output: " + s.error().message);
         const size_t per_key = track.interpolation == "CUBICSPLINE" ? 3 : 1;
         if (track.values.size() != track.times.size() * per_key * size_t(track.width()))
-            return model_error(where + ": expected " + std::to_string(track.times.size() * per_key) + " output values, one per key time");
+            return model_error(where + ": expected " + std::to_string(track.times.size() * per_key) +
+                               " output values, one per key time");
         for (size_t k = 1; k < track.times.size(); ++k)
             if (track.times[k] < track.times[k - 1]) return model_error(where + ": expected increasing key times");
         tracks.push_back(std::move(track));
@@ -257,7 +293,9 @@ Status node_parents(const tinygltf::Model& model, std::vector<int>& parents) {
     parents.assign(size_t(count), -1);
     for (int n = 0; n < count; ++n) {
         for (int child : model.nodes[n].children) {
-            if (child < 0 || child >= count) return model_error("node " + std::to_string(n) + ": expected a child node index, got " + std::to_string(child));
+            if (child < 0 || child >= count)
+                return model_error("node " + std::to_string(n) + ": expected a child node index, got " +
+                                   std::to_string(child));
             if (child == n) return model_error("the node hierarchy has a cycle through node " + std::to_string(n));
             if (parents[child] != -1) return model_error("node " + std::to_string(child) + " has more than one parent");
             parents[child] = n;
@@ -273,7 +311,8 @@ Status node_parents(const tinygltf::Model& model, std::vector<int>& parents) {
             state[p] = 1;
             walk.push_back(p);
         }
-        if (p >= 0 && state[p] == 1) return model_error("the node hierarchy has a cycle through node " + std::to_string(p));
+        if (p >= 0 && state[p] == 1)
+            return model_error("the node hierarchy has a cycle through node " + std::to_string(p));
         for (int w : walk) state[w] = 2;
     }
     return Ok{};
@@ -297,8 +336,10 @@ Status layout_joints(const tinygltf::Skin& skin, const std::vector<int>& node_pa
     std::map<int, int> skin_slot;  // node -> position in skin.joints
     for (size_t i = 0; i < skin.joints.size(); ++i) {
         const int node = skin.joints[i];
-        if (node < 0 || node >= static_cast<int>(node_parent.size())) return model_error("skin: expected a joint node index, got " + std::to_string(node));
-        if (!skin_slot.emplace(node, static_cast<int>(i)).second) return model_error("skin: node " + std::to_string(node) + " is listed twice");
+        if (node < 0 || node >= static_cast<int>(node_parent.size()))
+            return model_error("skin: expected a joint node index, got " + std::to_string(node));
+        if (!skin_slot.emplace(node, static_cast<int>(i)).second)
+            return model_error("skin: node " + std::to_string(node) + " is listed twice");
     }
     std::vector<int> joint_parent_slot(skin.joints.size(), -1);
     for (size_t i = 0; i < skin.joints.size(); ++i)
@@ -311,8 +352,10 @@ Status layout_joints(const tinygltf::Skin& skin, const std::vector<int>& node_pa
     std::vector<std::vector<int>> child_slots(skin.joints.size());
     std::vector<int> stack;
     for (size_t i = skin.joints.size(); i-- > 0;) {
-        if (joint_parent_slot[i] < 0) stack.push_back(static_cast<int>(i));
-        else child_slots[joint_parent_slot[i]].push_back(static_cast<int>(i));
+        if (joint_parent_slot[i] < 0)
+            stack.push_back(static_cast<int>(i));
+        else
+            child_slots[joint_parent_slot[i]].push_back(static_cast<int>(i));
     }
     std::vector<int> skeleton_index(skin.joints.size(), -1);
     while (!stack.empty()) {
@@ -329,8 +372,8 @@ Status layout_joints(const tinygltf::Skin& skin, const std::vector<int>& node_pa
 
 // Global rigid transforms of every node for one set of local TRS values (scale dropped).
 // `order` lists the nodes parents first (see parents_first_order).
-void global_transforms(const std::vector<NodeTrs>& locals, const std::vector<int>& parents, const std::vector<int>& order,
-                       std::vector<Rigid>& out) {
+void global_transforms(const std::vector<NodeTrs>& locals, const std::vector<int>& parents,
+                       const std::vector<int>& order, std::vector<Rigid>& out) {
     out.resize(locals.size());
     for (int n : order) {
         const Rigid local{locals[n].translation, locals[n].rotation};
@@ -377,8 +420,8 @@ Status check_model_size(std::string_view bytes, const std::string& path, bool bi
     const std::string_view json = json_text(bytes, binary);
     if (const std::optional<size_t> at = json_too_deep_at(json)) {
         const size_t offset = *at + size_t(json.data() - bytes.data());
-        return make_error(path, "expected JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep (at byte " +
-                                    std::to_string(offset) + ")");
+        return make_error(path, "expected JSON nested at most " + std::to_string(kMaxJsonDepth) +
+                                    " levels deep (at byte " + std::to_string(offset) + ")");
     }
     return Ok{};
 }
@@ -405,33 +448,37 @@ bool external_file_exists(const std::string& path, void*) {
     return std::filesystem::is_regular_file(path, ec);
 }
 
-Result<tinygltf::Model> read_model(std::string_view bytes, const std::string& path, std::vector<std::string>& warnings) {
+Result<tinygltf::Model> read_model(std::string_view bytes, const std::string& path,
+                                   std::vector<std::string>& warnings) {
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
     if (Status s = check_model_size(bytes, path, binary); !s) return s.error();
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks({&external_file_exists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile, nullptr});
+    loader.SetFsCallbacks(
+        {&external_file_exists, &tinygltf::ExpandFilePath, &read_external_file, &tinygltf::WriteWholeFile, nullptr});
     // Textures are of no use to a skeleton; skip decoding them.
-    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                             void*) { return true; },
+    loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*,
+                             int, void*) { return true; },
                           nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                                         static_cast<unsigned int>(bytes.size()), base_dir)
-                           : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                                        base_dir);
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                             static_cast<unsigned int>(bytes.size()), base_dir)
+               : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                            base_dir);
     auto trimmed = [](std::string s) {
         while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
         return s;
     };
     if (!ok) {
-        std::string message = "expected a valid glTF 2.0 file: " + (err.empty() ? std::string("tinygltf failed") : trimmed(err));
+        std::string message =
+            "expected a valid glTF 2.0 file: " + (err.empty() ? std::string("tinygltf failed") : trimmed(err));
         if (!warn.empty()) message += " (warnings: " + trimmed(warn) + ")";
         // The JSON parser's message carries the position: "parse error at line 1, column 33".
         int line = 0, column = 0;
-        if (const size_t at = err.find("at line "); at != std::string::npos &&
-            std::sscanf(err.c_str() + at, "at line %9d, column %9d", &line, &column) != 2) {
+        if (const size_t at = err.find("at line ");
+            at != std::string::npos && std::sscanf(err.c_str() + at, "at line %9d, column %9d", &line, &column) != 2) {
             line = column = 0;
         }
         return make_error(path, message, line, column);
@@ -458,7 +505,8 @@ Motion build_motion(const tinygltf::Model& model, const JointLayout& layout, con
         for (size_t t = 0; t < frames.size() && !moves; ++t)
             moves = glm::length(frames[t][j].translation - joint.offset) > kMovingTolerance;
         if (moves) joint.channels = {ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition};
-        joint.channels.insert(joint.channels.end(), {ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation});
+        joint.channels.insert(joint.channels.end(),
+                              {ChannelType::Zrotation, ChannelType::Yrotation, ChannelType::Xrotation});
         motion.skeleton.joints.push_back(std::move(joint));
     }
     motion.skeleton.assign_columns();
@@ -496,7 +544,8 @@ Result<Motion> load_gltf(const std::string& path, const GltfImportOptions& optio
 }
 
 Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const GltfImportOptions& options) {
-    if (!(options.fps > 0.0) || !std::isfinite(options.fps)) return make_error(path, "expected a positive sampling rate (fps)");
+    if (!(options.fps > 0.0) || !std::isfinite(options.fps))
+        return make_error(path, "expected a positive sampling rate (fps)");
     std::vector<std::string> warnings;
     Result<tinygltf::Model> loaded = read_model(bytes, path, warnings);
     if (!loaded) return loaded.error();
@@ -504,11 +553,12 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
 
     if (model.skins.empty()) return make_error(path, "expected a skin: the file has none");
     if (options.skin < 0 || options.skin >= static_cast<int>(model.skins.size()))
-        return make_error(path, "expected a skin index below " + std::to_string(model.skins.size()) + ", got " + std::to_string(options.skin));
+        return make_error(path, "expected a skin index below " + std::to_string(model.skins.size()) + ", got " +
+                                    std::to_string(options.skin));
     if (model.animations.empty()) return make_error(path, "expected an animation: the file has none");
     if (options.animation < 0 || options.animation >= static_cast<int>(model.animations.size()))
-        return make_error(path, "expected an animation index below " + std::to_string(model.animations.size()) + ", got " +
-                                    std::to_string(options.animation));
+        return make_error(path, "expected an animation index below " + std::to_string(model.animations.size()) +
+                                    ", got " + std::to_string(options.animation));
     const tinygltf::Skin& skin = model.skins[options.skin];
     if (skin.joints.empty()) return make_error(path, "expected joints in skin " + std::to_string(options.skin));
 
@@ -518,7 +568,9 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
     if (Status s = layout_joints(skin, parents, layout); !s) return in_file(path, s);
     std::vector<Track> tracks;
     if (Status s = read_tracks(model, model.animations[options.animation], tracks); !s) return in_file(path, s);
-    if (tracks.empty()) return make_error(path, "expected translation, rotation or scale channels in animation " + std::to_string(options.animation));
+    if (tracks.empty())
+        return make_error(
+            path, "expected translation, rotation or scale channels in animation " + std::to_string(options.animation));
 
     double start = std::numeric_limits<double>::infinity(), end = -start;
     for (const Track& track : tracks) {
@@ -526,14 +578,15 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
         end = std::max(end, track.times.back());
     }
     const double span_frames = (end - start) * options.fps;
-    if (span_frames > double(kMaxSampledFrames)) return make_error(path, "expected an animation shorter than 10 million frames at this fps");
+    if (span_frames > double(kMaxSampledFrames))
+        return make_error(path, "expected an animation shorter than 10 million frames at this fps");
     // Key times are floats: a last key a hundredth of a frame short still counts as that frame.
     const int frame_count = static_cast<int>(std::floor(span_frames + 0.01)) + 1;
     const long long joint_frames = (long long)frame_count * (long long)layout.node_of_joint.size();
     if (joint_frames > kMaxSampledJointFrames)
-        return make_error(path, "expected at most " + std::to_string(kMaxSampledJointFrames) + " sampled joint transforms, got " +
-                                    std::to_string(frame_count) + " frames x " + std::to_string(layout.node_of_joint.size()) +
-                                    " joints (lower the fps?)");
+        return make_error(path, "expected at most " + std::to_string(kMaxSampledJointFrames) +
+                                    " sampled joint transforms, got " + std::to_string(frame_count) + " frames x " +
+                                    std::to_string(layout.node_of_joint.size()) + " joints (lower the fps?)");
 
     std::vector<NodeTrs> rest(model.nodes.size());
     for (size_t n = 0; n < model.nodes.size(); ++n) rest[n] = rest_trs(model.nodes[n]);
@@ -546,7 +599,8 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
     auto check_scale = [&](int node, const Vec3& scale) {
         if (!relevant[node] || warned_scale[node] || is_unit_scale(scale)) return;
         warned_scale[node] = 1;
-        warnings.push_back("node " + std::to_string(node) + (model.nodes[node].name.empty() ? "" : " (" + model.nodes[node].name + ")") +
+        warnings.push_back("node " + std::to_string(node) +
+                           (model.nodes[node].name.empty() ? "" : " (" + model.nodes[node].name + ")") +
                            ": non-unit scale ignored");
     };
     for (size_t n = 0; n < rest.size(); ++n) check_scale(static_cast<int>(n), rest[n].scale);
@@ -566,12 +620,14 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
         for (const Track& track : tracks)
             if (track.path == TrsPath::Scale) check_scale(track.node, locals[track.node].scale);
         global_transforms(locals, parents, order, globals);
-        for (size_t j = 0; j < layout.node_of_joint.size(); ++j) frames[t][j] = joint_local(layout, globals, static_cast<int>(j));
+        for (size_t j = 0; j < layout.node_of_joint.size(); ++j)
+            frames[t][j] = joint_local(layout, globals, static_cast<int>(j));
     }
 
     Motion motion = build_motion(model, layout, rest_locals, frames, options.fps);
     motion.warnings = std::move(warnings);
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, "expected a well-formed skeleton: " + problem);
+    if (std::string problem = motion.validate(); !problem.empty())
+        return make_error(path, "expected a well-formed skeleton: " + problem);
     return motion;
 }
 

@@ -1,18 +1,17 @@
 // glTF 2.0 export (joint nodes, a skin, a bone mesh and one animation) through tinygltf; the
 // import is gltf_read.cpp.
-#include "core/io/gltf.h"
-
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/fk.h"
 #include "core/io/atomic_file.h"
+#include "core/io/gltf.h"
 
 namespace motex {
 
@@ -26,9 +25,7 @@ Quat up_conversion(const Motion& motion) {
 // Appends typed data to the one binary buffer, one 4-byte-aligned buffer view per accessor.
 class BufferBuilder {
 public:
-    explicit BufferBuilder(tinygltf::Model& model) : m_model(model) {
-        m_model.buffers.assign(1, tinygltf::Buffer());
-    }
+    explicit BufferBuilder(tinygltf::Model& model) : m_model(model) { m_model.buffers.assign(1, tinygltf::Buffer()); }
 
     int add_floats(const std::vector<float>& values, int type, bool with_bounds, int target = 0) {
         const int components = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(type));
@@ -56,7 +53,8 @@ public:
         const bool bytes = max_index < 256;
         std::vector<unsigned char> raw;
         for (int v : values) {
-            if (bytes) raw.push_back(static_cast<unsigned char>(v));
+            if (bytes)
+                raw.push_back(static_cast<unsigned char>(v));
             else {
                 const uint16_t s = static_cast<uint16_t>(v);
                 raw.push_back(static_cast<unsigned char>(s & 0xff));
@@ -141,7 +139,8 @@ BoneMesh build_bone_mesh(const Skeleton& skeleton, const std::vector<Vec3>& rest
         if (parent < 0) continue;
         const double length = glm::length(rest_world[j] - rest_world[parent]);
         if (length < 1e-6) continue;
-        add_bone(mesh, rest_world[parent], rest_world[j], std::min(0.12 * length, 0.05 * std::max(height, length)), parent);
+        add_bone(mesh, rest_world[parent], rest_world[j], std::min(0.12 * length, 0.05 * std::max(height, length)),
+                 parent);
     }
     if (mesh.positions.empty()) {  // a lone joint or only zero-length bones: a small marker on the root
         const Vec3 root = rest_world[0];
@@ -183,7 +182,22 @@ Result<tinygltf::Model> build_model(const Motion& motion) {
     std::vector<float> inverse_binds;
     for (int j = 0; j < joint_count; ++j) {
         skin.joints.push_back(j);
-        const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-rest_world[j].x), float(-rest_world[j].y), float(-rest_world[j].z), 1};
+        const float m[16] = {1,
+                             0,
+                             0,
+                             0,
+                             0,
+                             1,
+                             0,
+                             0,
+                             0,
+                             0,
+                             1,
+                             0,
+                             float(-rest_world[j].x),
+                             float(-rest_world[j].y),
+                             float(-rest_world[j].z),
+                             1};
         inverse_binds.insert(inverse_binds.end(), m, m + 16);
     }
     skin.inverseBindMatrices = buffers.add_floats(inverse_binds, TINYGLTF_TYPE_MAT4, false);
@@ -197,10 +211,13 @@ Result<tinygltf::Model> build_model(const Motion& motion) {
     const BoneMesh bones = build_bone_mesh(skeleton, rest_world);
     tinygltf::Primitive primitive;
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.attributes["POSITION"] = buffers.add_floats(bones.positions, TINYGLTF_TYPE_VEC3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
-    primitive.attributes["NORMAL"] = buffers.add_floats(bones.normals, TINYGLTF_TYPE_VEC3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+    primitive.attributes["POSITION"] =
+        buffers.add_floats(bones.positions, TINYGLTF_TYPE_VEC3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
+    primitive.attributes["NORMAL"] =
+        buffers.add_floats(bones.normals, TINYGLTF_TYPE_VEC3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
     primitive.attributes["JOINTS_0"] = buffers.add_joint_indices(bones.joints, joint_count - 1);
-    primitive.attributes["WEIGHTS_0"] = buffers.add_floats(bones.weights, TINYGLTF_TYPE_VEC4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+    primitive.attributes["WEIGHTS_0"] =
+        buffers.add_floats(bones.weights, TINYGLTF_TYPE_VEC4, false, TINYGLTF_TARGET_ARRAY_BUFFER);
     tinygltf::Mesh mesh;
     mesh.name = "bones";
     mesh.primitives.push_back(std::move(primitive));
@@ -264,7 +281,8 @@ std::string uri_encode(const std::string& name) {
     static const char* kHex = "0123456789ABCDEF";
     std::string out;
     for (unsigned char c : name) {
-        if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') out += static_cast<char>(c);
+        if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~')
+            out += static_cast<char>(c);
         else {
             out += '%';
             out += kHex[c >> 4];
@@ -276,7 +294,8 @@ std::string uri_encode(const std::string& name) {
 
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
 
@@ -286,8 +305,10 @@ Status save_gltf(const Motion& motion, const std::string& path) {
     const std::string ext = lower_extension(path);
     if (ext != ".gltf" && ext != ".glb") return make_error(path, "expected a file name ending in .gltf or .glb");
     if (motion.skeleton.joint_count() == 0) return make_error(path, "expected a motion with at least one joint");
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, "cannot export an invalid motion: " + problem);
-    if (!(motion.fps > 0.0) || !(motion.unit.metres_per_unit > 0.0)) return make_error(path, "expected a positive fps and length unit");
+    if (std::string problem = motion.validate(); !problem.empty())
+        return make_error(path, "cannot export an invalid motion: " + problem);
+    if (!(motion.fps > 0.0) || !(motion.unit.metres_per_unit > 0.0))
+        return make_error(path, "expected a positive fps and length unit");
 
     Result<tinygltf::Model> built = build_model(motion);
     if (!built) return built.error();
@@ -296,7 +317,8 @@ Status save_gltf(const Motion& motion, const std::string& path) {
     std::ostringstream stream;
 
     if (ext == ".glb") {
-        if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) return make_error(path, "tinygltf could not serialize the model");
+        if (!writer.WriteGltfSceneToStream(&model, stream, false, true))
+            return make_error(path, "tinygltf could not serialize the model");
         return write_file_atomic(path, stream.str());
     }
 
@@ -305,12 +327,15 @@ Status save_gltf(const Motion& motion, const std::string& path) {
     const std::filesystem::path bin_path = std::filesystem::path(path).replace_extension(".bin");
     std::vector<unsigned char> bin_bytes;
     bin_bytes.swap(model.buffers[0].data);
-    if (!writer.WriteGltfSceneToStream(&model, stream, true, false)) return make_error(path, "tinygltf could not serialize the model");
+    if (!writer.WriteGltfSceneToStream(&model, stream, true, false))
+        return make_error(path, "tinygltf could not serialize the model");
     nlohmann::json document = nlohmann::json::parse(stream.str(), nullptr, false);
-    if (document.is_discarded() || !document.contains("buffers")) return make_error(path, "tinygltf produced unreadable JSON");
+    if (document.is_discarded() || !document.contains("buffers"))
+        return make_error(path, "tinygltf produced unreadable JSON");
     document["buffers"][0] = {{"byteLength", bin_bytes.size()}, {"uri", uri_encode(bin_path.filename().string())}};
 
-    if (Status written = write_file_atomic(bin_path.string(), std::string_view(reinterpret_cast<const char*>(bin_bytes.data()), bin_bytes.size()));
+    if (Status written = write_file_atomic(
+            bin_path.string(), std::string_view(reinterpret_cast<const char*>(bin_bytes.data()), bin_bytes.size()));
         !written)
         return written;
     return write_file_atomic(path, document.dump(1) + "\n");

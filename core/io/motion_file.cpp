@@ -34,24 +34,26 @@ Result<std::string> skeleton_beside(const std::string& amc_path) {
     std::vector<std::string> found;
     std::error_code ec;
     for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec))
-        if (entry.is_regular_file(ec) && lower_extension(entry.path().string()) == ".asf") found.push_back(entry.path().string());
+        if (entry.is_regular_file(ec) && lower_extension(entry.path().string()) == ".asf")
+            found.push_back(entry.path().string());
     if (found.size() == 1) return found.front();
-    if (found.empty()) return make_error(amc_path, "expected an .asf skeleton beside the .amc file; pass one with --asf");
+    if (found.empty())
+        return make_error(amc_path, "expected an .asf skeleton beside the .amc file; pass one with --asf");
     std::sort(found.begin(), found.end());
     const std::string subject = subject_of(amc_path);
     const auto same_subject = [&](const std::string& asf) { return !subject.empty() && subject_of(asf) == subject; };
-    if (std::count_if(found.begin(), found.end(), same_subject) == 1) return *std::find_if(found.begin(), found.end(), same_subject);
+    if (std::count_if(found.begin(), found.end(), same_subject) == 1)
+        return *std::find_if(found.begin(), found.end(), same_subject);
     std::string names;
     for (const std::string& f : found) names += (names.empty() ? "" : ", ") + fs::path(f).filename().string();
-    return make_error(amc_path, "expected one .asf skeleton beside the .amc file, or one named for its subject '" + subject +
-                                    "', found " + names + "; choose with --asf");
+    return make_error(amc_path, "expected one .asf skeleton beside the .amc file, or one named for its subject '" +
+                                    subject + "', found " + names + "; choose with --asf");
 }
 
 bool has_joint_axes(const Skeleton& skeleton) {
     const Quat identity(1.0, 0.0, 0.0, 0.0);
-    return std::any_of(skeleton.joints.begin(), skeleton.joints.end(), [&](const Joint& j) {
-        return std::abs(std::abs(glm::dot(j.axis, identity)) - 1.0) > 1e-12;
-    });
+    return std::any_of(skeleton.joints.begin(), skeleton.joints.end(),
+                       [&](const Joint& j) { return std::abs(std::abs(glm::dot(j.axis, identity)) - 1.0) > 1e-12; });
 }
 
 bool rotations_are_whole_degrees(const Motion& motion, int frame, bool root_zero) {
@@ -84,7 +86,9 @@ Result<Motion> load_any(const std::string& path, const LoadOptions& options) {
         if (options.fps > 0.0) gltf.fps = options.fps;
         return load_gltf(path, gltf);
     }
-    if (ext == ".asf") return make_error(path, "expected a motion file; an .asf holds only a skeleton: open the .amc and pass this file with --asf");
+    if (ext == ".asf")
+        return make_error(
+            path, "expected a motion file; an .asf holds only a skeleton: open the .amc and pass this file with --asf");
     return make_error(path, "expected a .bvh, .amc, .gltf or .glb file (unknown extension '" + ext + "')");
 }
 
@@ -106,7 +110,8 @@ Result<Motion> load_motion(const std::string& path, const LoadOptions& options) 
 
 Status save_motion(const Motion& motion, const std::string& path) {
     const std::string ext = lower_extension(path);
-    if (ext == ".bvh") return has_joint_axes(motion.skeleton) ? save_bvh(bake_joint_axes(motion), path) : save_bvh(motion, path);
+    if (ext == ".bvh")
+        return has_joint_axes(motion.skeleton) ? save_bvh(bake_joint_axes(motion), path) : save_bvh(motion, path);
     if (ext == ".gltf" || ext == ".glb") return save_gltf(motion, path);
     return make_error(path, "expected an output file ending in .bvh, .gltf or .glb");
 }

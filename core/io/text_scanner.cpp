@@ -1,10 +1,10 @@
 #include "core/io/text_scanner.h"
 
+#include <fast_float/fast_float.h>
+
 #include <cmath>
 #include <fstream>
 #include <system_error>
-
-#include <fast_float/fast_float.h>
 
 namespace motex {
 
@@ -130,7 +130,8 @@ Status read_text_file(const std::string& path, std::string& out, size_t max_byte
     in.seekg(0, std::ios::end);
     const std::streamoff size = in.tellg();
     if (size < 0) return make_error(path, "cannot read file size");
-    if (static_cast<unsigned long long>(size) > max_bytes) return make_error(path, "file is too large (" + std::to_string(size) + " bytes)");
+    if (static_cast<unsigned long long>(size) > max_bytes)
+        return make_error(path, "file is too large (" + std::to_string(size) + " bytes)");
     in.seekg(0, std::ios::beg);
     out.assign(static_cast<size_t>(size), '\0');
     if (size > 0 && !in.read(out.data(), size)) return make_error(path, "cannot read file");

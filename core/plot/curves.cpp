@@ -70,8 +70,7 @@ Picture curves_picture(const std::vector<CurveSeries>& series, int width, int he
     const auto to_y = [&](double v) {
         return int(std::lround((range.hi - v) / (range.hi - range.lo) * double(picture.height - 1)));
     };
-    if (range.lo < 0.0 && range.hi > 0.0)
-        draw_line(picture, 0, to_y(0.0), picture.width - 1, to_y(0.0), style.axis);
+    if (range.lo < 0.0 && range.hi > 0.0) draw_line(picture, 0, to_y(0.0), picture.width - 1, to_y(0.0), style.axis);
     if (cursor >= 0 && frames > 0) {
         const int x = int(std::lround(double(std::min<std::size_t>(std::size_t(cursor), frames - 1)) * x_scale));
         draw_line(picture, x, 0, x, picture.height - 1, style.cursor);

@@ -15,7 +15,7 @@ struct CurveSeries {
 
 struct CurvesStyle {
     Rgb8 background{30, 32, 36};
-    Rgb8 axis{90, 94, 100};     // the zero line, when zero is inside the range
+    Rgb8 axis{90, 94, 100};  // the zero line, when zero is inside the range
     Rgb8 cursor{235, 235, 235};
 };
 

@@ -16,8 +16,7 @@ struct Picture {
 // The frame image (paper Fig. 1): one row of cells per frame (frame 0 on top), one column of
 // cells per channel, each channel normalized to its own range and coloured sequentially (a
 // constant channel sits at the map's middle). Cells are cell_width x cell_height pixels.
-Picture frame_image_picture(const Eigen::Ref<const Eigen::MatrixXd>& values, int cell_width = 1,
-                            int cell_height = 1);
+Picture frame_image_picture(const Eigen::Ref<const Eigen::MatrixXd>& values, int cell_width = 1, int cell_height = 1);
 
 // A correlation matrix (square, entries in [-1, 1]) as a diverging heatmap, or |rho| on the
 // sequential map when `absolute`. Cell (a, b) is row a, column b, `cell` pixels square.

@@ -72,7 +72,8 @@ int blend_frame_count(const CleanupParams& params, double fps) {
 
 // Frame of `contact` at which the heel lifts (the ankle heel_lift above its lowest point so
 // far), or its end.
-int heel_off_frame(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up, double heel_lift) {
+int heel_off_frame(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up,
+                   double heel_lift) {
     double lowest = glm::dot(poses.at(contact.begin, foot.ankle).position, up);
     for (int t = contact.begin; t < contact.end; ++t) {
         const double h = glm::dot(poses.at(t, foot.ankle).position, up);
@@ -83,7 +84,8 @@ int heel_off_frame(const PoseTrack& poses, const FootJoints& foot, const Interva
 }
 
 int lower_joint(const PoseTrack& poses, const FootJoints& foot, int t, const Vec3& up) {
-    return glm::dot(poses.at(t, foot.toe).position, up) < glm::dot(poses.at(t, foot.ankle).position, up) ? foot.toe : foot.ankle;
+    return glm::dot(poses.at(t, foot.toe).position, up) < glm::dot(poses.at(t, foot.ankle).position, up) ? foot.toe
+                                                                                                         : foot.ankle;
 }
 
 // Which joint holds the pin at each frame of `contact`: the ankle from touchdown until the
@@ -94,17 +96,21 @@ std::vector<int> pinned_joints(const PoseTrack& poses, const FootJoints& foot, c
     const bool toes = pin_toes && foot.toe >= 0;
     const int heel_off = toes ? heel_off_frame(poses, foot, contact, up, heel_lift) : contact.end;
     std::vector<int> joints(size_t(contact.end - contact.begin));
-    for (int t = contact.begin; t < contact.end; ++t) joints[size_t(t - contact.begin)] = t < heel_off ? foot.ankle : foot.toe;
+    for (int t = contact.begin; t < contact.end; ++t)
+        joints[size_t(t - contact.begin)] = t < heel_off ? foot.ankle : foot.toe;
     for (int t = contact.begin; toes && t + 1 < contact.end; ++t)
-        if (lowest_pin[size_t(t)]) joints[size_t(t - contact.begin)] = joints[size_t(t + 1 - contact.begin)] = lower_joint(poses, foot, t + 1, up);
+        if (lowest_pin[size_t(t)])
+            joints[size_t(t - contact.begin)] = joints[size_t(t + 1 - contact.begin)] =
+                lower_joint(poses, foot, t + 1, up);
     return joints;
 }
 
 // Pins one contact: each run of frames on one joint holds it at one place. The first run
 // holds it at its anchor (the mean, or where it landed); a later run where the joint stood
 // with the shift the frame before it carried, so that the foot does not jump.
-void plan_contact(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up, double heel_lift,
-                  const std::vector<bool>& lowest_pin, bool pin_toes, LockAnchor anchor, FootPlan& plan) {
+void plan_contact(const PoseTrack& poses, const FootJoints& foot, const Interval& contact, const Vec3& up,
+                  double heel_lift, const std::vector<bool>& lowest_pin, bool pin_toes, LockAnchor anchor,
+                  FootPlan& plan) {
     const std::vector<int> joints = pinned_joints(poses, foot, contact, up, heel_lift, lowest_pin, pin_toes);
     for (int begin = contact.begin; begin < contact.end;) {
         const int joint = joints[size_t(begin - contact.begin)];
@@ -141,8 +147,10 @@ void plan_gap(const Interval& gap, int frames, int blend, FootPlan& plan) {
             const double w = smooth(double(t - gap.begin + 1) / double(length + 1));
             shift = (1.0 - w) * before + w * after;
         } else {
-            if (has_before && t - gap.begin < blend) shift += (1.0 - smooth(double(t - gap.begin + 1) / double(blend + 1))) * before;
-            if (has_after && gap.end - 1 - t < blend) shift += (1.0 - smooth(double(gap.end - t) / double(blend + 1))) * after;
+            if (has_before && t - gap.begin < blend)
+                shift += (1.0 - smooth(double(t - gap.begin + 1) / double(blend + 1))) * before;
+            if (has_after && gap.end - 1 - t < blend)
+                shift += (1.0 - smooth(double(gap.end - t) / double(blend + 1))) * after;
         }
         plan.shift[size_t(t)] = shift;
         plan.active[size_t(t)] = glm::dot(shift, shift) > 0.0 ? 1 : 0;
@@ -207,7 +215,8 @@ void write_local_rotation(const Joint& joint, const Quat& local, FrameImage& fra
 
 // The knee's hinge in world space: its one rotation axis when it has one (ASF tibia),
 // otherwise the normal of the plane of thigh and shin (the last good one on a straight leg).
-Vec3 hinge_axis(const Joint& knee, const std::span<const JointTransform> pose, const FootJoints& foot, Vec3& last_normal) {
+Vec3 hinge_axis(const Joint& knee, const std::span<const JointTransform> pose, const FootJoints& foot,
+                Vec3& last_normal) {
     const Quat& hip_rotation = pose[size_t(foot.hip)].rotation;
     if (rotation_channel_count(knee) == 1) {
         const Axis a = channel_axis(knee.channels[size_t(first_rotation_channel(knee))]);
@@ -241,8 +250,8 @@ Vec3 reachable_target(const Vec3& hip, const Vec3& ankle, const Vec3& wanted, do
 }
 
 // Leg IK at every active frame of `plan`, from the input poses (the pelvis never moves).
-void apply_plan(const PoseTrack& poses, const FootJoints& foot, const FootPlan& plan, bool keep_orientation, Motion& motion,
-                FootCleanup& report) {
+void apply_plan(const PoseTrack& poses, const FootJoints& foot, const FootPlan& plan, bool keep_orientation,
+                Motion& motion, FootCleanup& report) {
     const Skeleton& skeleton = motion.skeleton;
     const Joint& hip = skeleton.joints[size_t(foot.hip)];
     const Joint& knee = skeleton.joints[size_t(foot.knee)];
@@ -362,7 +371,8 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     if (!(motion.fps > 0.0) || !std::isfinite(motion.fps)) return make_error("", "expected a positive frame rate");
     if (!(motion.unit.metres_per_unit > 0.0) || !std::isfinite(motion.unit.metres_per_unit))
         return make_error("", "expected a positive length unit");
-    if (const std::string problem = motion.validate(); !problem.empty()) return make_error("", "expected a valid motion: " + problem);
+    if (const std::string problem = motion.validate(); !problem.empty())
+        return make_error("", "expected a valid motion: " + problem);
     Result<Feet> feet = find_feet(motion.skeleton, params.feet);
     if (!feet) return feet.error();
     for (const auto& [foot, side] : {std::pair{feet->left, "left"}, std::pair{feet->right, "right"}})
@@ -410,8 +420,8 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     if (params.never_worse) {
         report.left.reverted = worse(report.after.left_ratio, report.before.left_ratio, report.after.left_sliding_mm,
                                      report.before.left_sliding_mm);
-        report.right.reverted = worse(report.after.right_ratio, report.before.right_ratio, report.after.right_sliding_mm,
-                                      report.before.right_sliding_mm);
+        report.right.reverted = worse(report.after.right_ratio, report.before.right_ratio,
+                                      report.after.right_sliding_mm, report.before.right_sliding_mm);
         if (report.left.reverted) restore_leg(original, feet->left, motion);
         if (report.right.reverted) restore_leg(original, feet->right, motion);
         if (report.left.reverted || report.right.reverted) {

@@ -25,8 +25,8 @@ struct CleanupParams {
     // a skating foot is by definition faster than a planted one, and a contact detector that
     // rejects it leaves exactly the frames that need pinning unpinned.
     ContactParams contacts{0.05, 1.0, 3, 3};
-    SkateParams skate;       // how the report measures skate before and after
-    FootNames feet;          // overrides for find_feet
+    SkateParams skate;  // how the report measures skate before and after
+    FootNames feet;     // overrides for find_feet
     LockAnchor anchor = LockAnchor::Mean;
     // Frames over which a pin fades in before and out after each contact; -1: about
     // blend_seconds at the motion's rate. Gaps shorter than two blends are crossed smoothly.
@@ -48,8 +48,9 @@ struct FootCleanup {
     int contacts_locked = 0;     // contact intervals pinned
     int frames_changed = 0;      // frames whose leg channels were rewritten
     int unreachable_frames = 0;  // frames where the leg could not reach the pin (ankle left short)
-    double max_pin_error_mm = 0.0;  // largest horizontal distance of the pinned joint from its pin, in contact frames, after FK
-    bool reverted = false;       // never_worse restored this foot
+    double max_pin_error_mm =
+        0.0;                // largest horizontal distance of the pinned joint from its pin, in contact frames, after FK
+    bool reverted = false;  // never_worse restored this foot
 };
 
 struct CleanupReport {

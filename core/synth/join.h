@@ -3,9 +3,9 @@
 // their inputs, the fast overlap search, the per-joint seam join with provenance and the copy
 // of whole rows. The column weights they compare in are texture_column_weights
 // (core/texture.h), which analysis uses too.
-#include "core/eigen.h"
 #include <vector>
 
+#include "core/eigen.h"
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/synth/method_output.h"

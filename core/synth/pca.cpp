@@ -84,7 +84,7 @@ void align_turns(const std::vector<TextureColumn>& columns, int samples, Eigen::
         if (!columns[static_cast<size_t>(c)].is_angle) continue;
         auto column_of = [&](Eigen::Index s) {
             return Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<>>(strides.col(s).data() + c, samples,
-                                                                      Eigen::InnerStride<>(column_count));
+                                                                        Eigen::InnerStride<>(column_count));
         };
         const double reference = column_of(0).mean();
         for (Eigen::Index s = 1; s < strides.cols(); ++s) {
@@ -101,8 +101,7 @@ void principal_components(PcaModel& model, int max_components) {
     model.mean = model.strides.rowwise().mean();
     // Weighted, centred data: one weight per flattened entry (the column's, every sample).
     const Eigen::VectorXd flat_weights = model.weights.transpose().replicate(model.samples(), 1);
-    const Eigen::MatrixXd centred =
-        (model.strides.colwise() - model.mean).array().colwise() * flat_weights.array();
+    const Eigen::MatrixXd centred = (model.strides.colwise() - model.mean).array().colwise() * flat_weights.array();
     // Few strides, many dimensions: the eigenvectors of the small Gram matrix give the components.
     const Eigen::MatrixXd gram = centred.transpose() * centred;
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
@@ -121,8 +120,7 @@ void principal_components(PcaModel& model, int max_components) {
     model.sigma.resize(count);
     model.explained.resize(count);
     model.coefficients.resize(strides, count);
-    const Eigen::VectorXd unweight =
-        flat_weights.unaryExpr([](double w) { return w > 0.0 ? 1.0 / w : 0.0; });
+    const Eigen::VectorXd unweight = flat_weights.unaryExpr([](double w) { return w > 0.0 ? 1.0 / w : 0.0; });
     const double dof = std::sqrt(static_cast<double>(std::max<Eigen::Index>(strides - 1, 1)));
     for (Eigen::Index k = 0; k < count; ++k) {
         const Eigen::Index e = kept[static_cast<size_t>(k)];
@@ -317,11 +315,10 @@ Result<MethodOutput> synthesize_pca(const MethodInput& input, const PcaSynthesis
     out.provenance.resize(params.frames, model.columns);
 
     out.notes.push_back(explained_note(model));
-    out.notes.push_back("stride length " + std::to_string(model.length) + " samples, " +
-                        "lead-in " + std::to_string(model.lead) +
-                        ", Mahalanobis bound " + std::to_string(model.mahalanobis_bound));
-    out.notes.push_back(std::string(given ? "coefficients given" : "coefficients random") +
-                        ", farthest " + std::to_string(farthest));
+    out.notes.push_back("stride length " + std::to_string(model.length) + " samples, " + "lead-in " +
+                        std::to_string(model.lead) + ", Mahalanobis bound " + std::to_string(model.mahalanobis_bound));
+    out.notes.push_back(std::string(given ? "coefficients given" : "coefficients random") + ", farthest " +
+                        std::to_string(farthest));
     out.notes.push_back("durations" + join_numbers(durations));
     return out;
 }

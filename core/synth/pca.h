@@ -41,20 +41,20 @@ struct PcaParams {
 // deviation, so no unit dominates the components. `components` is stored back in texture
 // units (a zero-weight, constant column gets 0), so reconstruction needs no weights.
 struct PcaModel {
-    int length = 0;   // L: the mean stride duration in frames, rounded
-    int lead = 0;     // samples of lead-in before each stride's first frame
-    int columns = 0;  // texture columns
-    Eigen::RowVectorXd weights;     // the column weights PCA ran on
-    Eigen::MatrixXd strides;        // samples() * columns x S: each real stride, resampled
-    Eigen::VectorXd mean;           // the mean stride, flattened like a column of `strides`
-    Eigen::MatrixXd components;     // samples() * columns x K: u_k (unit norm in weighted units)
-    Eigen::VectorXd sigma;          // K: standard deviation of the coefficients along u_k
-    Eigen::VectorXd explained;      // K: share of the total variance, decreasing (sums to 1 with all kept)
-    Eigen::MatrixXd coefficients;   // S x K: each real stride's coefficients, in sigma units
-    std::vector<int> durations;     // S: each real stride's duration in frames
-    std::vector<int> stride_clip;   // S: the input each stride came from
-    std::vector<Stride> sources;    // S: where in that input
-    double mahalanobis_bound = 0.0; // largest Mahalanobis distance of a real stride from the mean
+    int length = 0;                  // L: the mean stride duration in frames, rounded
+    int lead = 0;                    // samples of lead-in before each stride's first frame
+    int columns = 0;                 // texture columns
+    Eigen::RowVectorXd weights;      // the column weights PCA ran on
+    Eigen::MatrixXd strides;         // samples() * columns x S: each real stride, resampled
+    Eigen::VectorXd mean;            // the mean stride, flattened like a column of `strides`
+    Eigen::MatrixXd components;      // samples() * columns x K: u_k (unit norm in weighted units)
+    Eigen::VectorXd sigma;           // K: standard deviation of the coefficients along u_k
+    Eigen::VectorXd explained;       // K: share of the total variance, decreasing (sums to 1 with all kept)
+    Eigen::MatrixXd coefficients;    // S x K: each real stride's coefficients, in sigma units
+    std::vector<int> durations;      // S: each real stride's duration in frames
+    std::vector<int> stride_clip;    // S: the input each stride came from
+    std::vector<Stride> sources;     // S: where in that input
+    double mahalanobis_bound = 0.0;  // largest Mahalanobis distance of a real stride from the mean
 
     int samples() const { return lead + length; }
     int stride_count() const { return static_cast<int>(durations.size()); }

@@ -109,11 +109,16 @@ PcaSynthesisParams pca_params(const SynthesisSettings& settings) {
 
 Result<MethodOutput> run_method(const MethodInput& input, const SynthesisSettings& settings, RunControl& control) {
     switch (settings.method) {
-        case Method::Pixel: return synthesize_pixel(input, pixel_params(settings), control);
-        case Method::Patch: return synthesize_patch(input, patch_params(settings), control);
-        case Method::Tile: return synthesize_tile(input, tile_params(settings), control);
-        case Method::Pca: return synthesize_pca(input, pca_params(settings), control);
-        case Method::Joint: return synthesize_joint(input, joint_params(settings), control);
+        case Method::Pixel:
+            return synthesize_pixel(input, pixel_params(settings), control);
+        case Method::Patch:
+            return synthesize_patch(input, patch_params(settings), control);
+        case Method::Tile:
+            return synthesize_tile(input, tile_params(settings), control);
+        case Method::Pca:
+            return synthesize_pca(input, pca_params(settings), control);
+        case Method::Joint:
+            return synthesize_joint(input, joint_params(settings), control);
     }
     return engine_error("expected a method");
 }

@@ -17,8 +17,8 @@
 namespace motex {
 
 struct SynthesisResult {
-    Motion motion;                 // the synthesized walk
-    MethodOutput output;           // texture, provenance, seams
+    Motion motion;                         // the synthesized walk
+    MethodOutput output;                   // texture, provenance, seams
     std::optional<CleanupReport> cleanup;  // when settings.cleanup: what the foot cleanup did
     std::map<std::string, double> timings_ms;
 };

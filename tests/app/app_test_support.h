@@ -19,7 +19,8 @@ constexpr int kTimelineHeight = 125;
 // "xvfb-run ... " when there is no display to run the app on, else empty.
 inline std::string virtual_display_prefix() {
     const char* display = std::getenv("DISPLAY");
-    return (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " " : "";
+    return (display == nullptr || *display == '\0') ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " "
+                                                    : "";
 }
 
 // The environment the app runs with in the sanitizer build (empty otherwise).
@@ -34,8 +35,8 @@ inline std::string app_sanitizer_environment() {
 }
 
 inline CommandResult run_app(const std::string& arguments, const std::string& environment = "") {
-    return run_command(app_sanitizer_environment() + environment + virtual_display_prefix() + shell_quote(MOTEX_APP_PATH) +
-                       " " + arguments);
+    return run_command(app_sanitizer_environment() + environment + virtual_display_prefix() +
+                       shell_quote(MOTEX_APP_PATH) + " " + arguments);
 }
 
 // The skeleton's bone orange under any of the renderer's lighting: clearly red over green
@@ -64,7 +65,8 @@ BonePixels count_bone_pixels(const RgbImage& image, const PixelRegion& region, P
         for (int x = region.x0; x < region.x1; ++x)
             if (is_bone_colour(image.at(x, y)) && also(x, y)) {
                 if (c.count == 0) c.box = {x, y, x + 1, y + 1};
-                c.box = {std::min(c.box.x0, x), std::min(c.box.y0, y), std::max(c.box.x1, x + 1), std::max(c.box.y1, y + 1)};
+                c.box = {std::min(c.box.x0, x), std::min(c.box.y0, y), std::max(c.box.x1, x + 1),
+                         std::max(c.box.y1, y + 1)};
                 ++c.count;
                 c.centroid_x += x;
                 c.centroid_y += y;
@@ -80,6 +82,8 @@ inline BonePixels count_bone_pixels(const RgbImage& image, const PixelRegion& re
     return count_bone_pixels(image, region, [](int, int) { return true; });
 }
 
-inline BonePixels count_bone_pixels(const RgbImage& image) { return count_bone_pixels(image, {0, 0, image.width, image.height}); }
+inline BonePixels count_bone_pixels(const RgbImage& image) {
+    return count_bone_pixels(image, {0, 0, image.width, image.height});
+}
 
 }  // namespace motex::test

@@ -3,9 +3,7 @@
 // recent files) leaving the document as it was, the export dialog's writes, the settings file
 // when it is bad, and the cgspeed rest frame left out as motex-cli does.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "app/app_test_support.h"
@@ -26,8 +24,9 @@ const std::string kBroken = data("app/broken.bvh");
 CommandResult run_script(const std::string& dir, const std::string& name, const std::string& lines) {
     const std::string script = dir + "/" + name;
     REQUIRE(write_file_atomic(script, lines));
-    return run_app("--script " + shell_quote(script) + " --size 640x400",
-                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
+    return run_app(
+        "--script " + shell_quote(script) + " --size 640x400",
+        "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
 }
 
 std::string quoted(const std::string& path) { return "\"" + path + "\""; }
@@ -37,7 +36,8 @@ std::string settings_path(const std::string& dir) { return dir + "/config/motex/
 std::vector<std::string> recent_names(const std::string& dir) {
     const nlohmann::json settings = nlohmann::json::parse(read_file(settings_path(dir)));
     std::vector<std::string> names;
-    for (const auto& path : settings.at("recent_files")) names.push_back(std::filesystem::path(path.get<std::string>()).filename().string());
+    for (const auto& path : settings.at("recent_files"))
+        names.push_back(std::filesystem::path(path.get<std::string>()).filename().string());
     return names;
 }
 
@@ -46,9 +46,12 @@ std::vector<std::string> recent_names(const std::string& dir) {
 TEST_CASE("opening files puts them in the settings' recent list, most recent first", "[app][files][recent]") {
     const std::string dir = scratch_dir("app-files-recent");
     const CommandResult r = run_script(dir, "recent.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "browse-open " + quoted(kTiny) + "\n"
-                                       "assert-clip tiny_figure.bvh\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "browse-open " +
+                                           quoted(kTiny) +
+                                           "\n"
+                                           "assert-clip tiny_figure.bvh\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(recent_names(dir) == std::vector<std::string>{"tiny_figure.bvh", "07_05.bvh"});
@@ -61,8 +64,11 @@ TEST_CASE("opening files puts them in the settings' recent list, most recent fir
                                                "open-recent 2\n"
                                                "assert-clip 07_05.bvh\n"
                                                "assert-frames 517\n"
-                                               "open " + quoted(kWalk2) + "\n"
-                                               "open " + quoted(kWalk) + "\n");
+                                               "open " +
+                                                   quoted(kWalk2) +
+                                                   "\n"
+                                                   "open " +
+                                                   quoted(kWalk) + "\n");
         INFO(again.out << again.err);
         REQUIRE(again.exit_code == 0);
         CHECK(recent_names(dir) == std::vector<std::string>{"07_05.bvh", "cmu_12_01_walk.bvh", "tiny_figure.bvh"});
@@ -76,11 +82,12 @@ TEST_CASE("opening files puts them in the settings' recent list, most recent fir
         std::filesystem::remove(doomed);
         // Loading the settings drops missing files already; so the list is one shorter.
         const CommandResult gone = run_script(dir, "gone.script",
-                                              "open " + quoted(kWalk) + "\n"
-                                              "add-mark 30\n"
-                                              "open-recent 3\n"
-                                              "open-recent 1\n"
-                                              "assert-error none\n");
+                                              "open " + quoted(kWalk) +
+                                                  "\n"
+                                                  "add-mark 30\n"
+                                                  "open-recent 3\n"
+                                                  "open-recent 1\n"
+                                                  "assert-error none\n");
         INFO(gone.out << gone.err);
         CHECK(gone.exit_code == 1);  // only 2 recent files remain: 07_05 and tiny_figure
         CHECK(gone.err.find("gone.script:3: error: open-recent: expected N between 1 and 2") != std::string::npos);
@@ -92,25 +99,34 @@ TEST_CASE("a failed open through the UI shows the error and leaves the document 
     const std::string dir = scratch_dir("app-files-failed-open");
     const std::string notes = dir + "/notes.txt";
     REQUIRE(write_file_atomic(notes, "not a motion\n"));
-    const CommandResult r = run_script(dir, "fail.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "add-mark 40\n"
-                                       "add-mark 200\n"
-                                       "browse-open " + quoted(kBroken) + "\n"
-                                       "assert-error \"broken.bvh:14:6: error: expected a number\"\n"
-                                       "assert-error none\n"
-                                       "assert-clip 07_05.bvh\n"
-                                       "assert-marks 40,200\n"
-                                       "drop " + quoted(kBroken) + " " + quoted(notes) + "\n"
-                                       "assert-error \"notes.txt: expected a .bvh, .amc, .gltf, .glb motion or a .json project\"\n"
-                                       "assert-clip 07_05.bvh\n"
-                                       "assert-marks 40,200\n"
-                                       "undo\n"
-                                       "assert-marks 40\n"
-                                       "browse-open " + quoted(dir + "/missing.bvh") + "\n"
-                                       "assert-error missing.bvh\n"
-                                       "assert-frames 517\n"
-                                       "screenshot " + quoted(dir + "/after.png") + "\n");
+    const CommandResult r =
+        run_script(dir, "fail.script",
+                   "open " + quoted(kWalk) +
+                       "\n"
+                       "add-mark 40\n"
+                       "add-mark 200\n"
+                       "browse-open " +
+                       quoted(kBroken) +
+                       "\n"
+                       "assert-error \"broken.bvh:14:6: error: expected a number\"\n"
+                       "assert-error none\n"
+                       "assert-clip 07_05.bvh\n"
+                       "assert-marks 40,200\n"
+                       "drop " +
+                       quoted(kBroken) + " " + quoted(notes) +
+                       "\n"
+                       "assert-error \"notes.txt: expected a .bvh, .amc, .gltf, .glb motion or a .json project\"\n"
+                       "assert-clip 07_05.bvh\n"
+                       "assert-marks 40,200\n"
+                       "undo\n"
+                       "assert-marks 40\n"
+                       "browse-open " +
+                       quoted(dir + "/missing.bvh") +
+                       "\n"
+                       "assert-error missing.bvh\n"
+                       "assert-frames 517\n"
+                       "screenshot " +
+                       quoted(dir + "/after.png") + "\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("could not open " + kBroken) != std::string::npos);
@@ -121,10 +137,13 @@ TEST_CASE("a failed open through the UI shows the error and leaves the document 
 
     SECTION("a drop of good and bad files opens the first good one and reports the rest") {
         const CommandResult d = run_script(dir, "drop.script",
-                                           "open " + quoted(kWalk) + "\n"
-                                           "drop " + quoted(notes) + " " + quoted(kTiny) + " " + quoted(kWalk2) + "\n"
-                                           "assert-clip tiny_figure.bvh\n"
-                                           "assert-error notes.txt\n");
+                                           "open " + quoted(kWalk) +
+                                               "\n"
+                                               "drop " +
+                                               quoted(notes) + " " + quoted(kTiny) + " " + quoted(kWalk2) +
+                                               "\n"
+                                               "assert-clip tiny_figure.bvh\n"
+                                               "assert-error notes.txt\n");
         INFO(d.out << d.err);
         CHECK(d.exit_code == 0);
         CHECK(d.out.find("left out: cmu_12_01_walk.bvh") != std::string::npos);
@@ -133,22 +152,28 @@ TEST_CASE("a failed open through the UI shows the error and leaves the document 
     SECTION("an assert-error with no dialog up fails the script at its line") {
         const CommandResult e = run_script(dir, "noerror.script", "open " + quoted(kWalk) + "\nassert-error broken\n");
         CHECK(e.exit_code == 1);
-        CHECK(e.err.find("noerror.script:2: error: assert-error: expected an error dialog saying 'broken', found none") !=
-              std::string::npos);
+        CHECK(
+            e.err.find("noerror.script:2: error: assert-error: expected an error dialog saying 'broken', found none") !=
+            std::string::npos);
     }
 }
 
 TEST_CASE("the export dialog writes a .glb that re-imports with the same frames", "[app][files][export]") {
     const std::string dir = scratch_dir("app-files-export");
     const CommandResult r = run_script(dir, "export.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "trim 17 416\n"
-                                       "export-as original " + quoted(dir + "/clip.glb") + "\n"
-                                       "export-as synthesized " + quoted(dir + "/never.glb") + "\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "trim 17 416\n"
+                                           "export-as original " +
+                                           quoted(dir + "/clip.glb") +
+                                           "\n"
+                                           "export-as synthesized " +
+                                           quoted(dir + "/never.glb") + "\n");
     INFO(r.out << r.err);
     CHECK(r.exit_code == 1);
     CHECK(r.out.find("wrote " + dir + "/clip.glb (400 frames)") != std::string::npos);
-    CHECK(r.err.find("export.script:4: error: export-as: expected a synthesized walk to export: press Synthesize first") !=
+    CHECK(r.err.find(
+              "export.script:4: error: export-as: expected a synthesized walk to export: press Synthesize first") !=
           std::string::npos);
     CHECK_FALSE(std::filesystem::exists(dir + "/never.glb"));
     Result<Motion> clip = load_motion(dir + "/clip.glb", LoadOptions{"", 120.0});
@@ -156,13 +181,19 @@ TEST_CASE("the export dialog writes a .glb that re-imports with the same frames"
     CHECK(clip->frame_count() == 400);
 
     const CommandResult s = run_script(dir, "synth.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "set method tile\n"
-                                       "set frames 480\n"
-                                       "synthesize\n"
-                                       "export-as synthesized " + quoted(dir + "/synth.gltf") + "\n"
-                                       "export-as original " + quoted(dir + "/clip.bvh") + "\n"
-                                       "export-as original " + quoted(dir + "/clip.png") + "\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "set method tile\n"
+                                           "set frames 480\n"
+                                           "synthesize\n"
+                                           "export-as synthesized " +
+                                           quoted(dir + "/synth.gltf") +
+                                           "\n"
+                                           "export-as original " +
+                                           quoted(dir + "/clip.bvh") +
+                                           "\n"
+                                           "export-as original " +
+                                           quoted(dir + "/clip.png") + "\n");
     INFO(s.out << s.err);
     CHECK(s.exit_code == 1);
     CHECK(s.err.find("synth.script:7: error: export-as: ") != std::string::npos);
@@ -181,8 +212,9 @@ TEST_CASE("the export dialog writes a .glb that re-imports with the same frames"
         return;
     }
     for (const std::string& file : {dir + "/clip.glb", dir + "/synth.gltf"}) {
-        const CommandResult v = run_command("node " + shell_quote(std::string(MOTEX_SOURCE_DIR) + "/tests/gltf_validate.mjs") +
-                                            " --validator-dir " + shell_quote(validator_dir) + " " + shell_quote(file));
+        const CommandResult v =
+            run_command("node " + shell_quote(std::string(MOTEX_SOURCE_DIR) + "/tests/gltf_validate.mjs") +
+                        " --validator-dir " + shell_quote(validator_dir) + " " + shell_quote(file));
         INFO(file << "\n" << v.err);
         REQUIRE(v.exit_code == 0);
         const nlohmann::json report = nlohmann::json::parse(v.out);
@@ -194,23 +226,26 @@ TEST_CASE("the export dialog writes a .glb that re-imports with the same frames"
 TEST_CASE("a bad settings file is reported and replaced, never fatal", "[app][files][settings]") {
     const std::string dir = scratch_dir("app-files-bad-settings");
     std::filesystem::create_directories(dir + "/config/motex");
-    REQUIRE(write_file_atomic(settings_path(dir), "{\"format\": \"motex-settings\", \"version\": 1, \"recent_files\": [3]}"));
+    REQUIRE(write_file_atomic(settings_path(dir),
+                              "{\"format\": \"motex-settings\", \"version\": 1, \"recent_files\": [3]}"));
     const CommandResult r = run_script(dir, "bad.script", "open " + quoted(kTiny) + "\nassert-frames 4\n");
     INFO(r.out << r.err);
     CHECK(r.exit_code == 0);
-    CHECK(r.err.find("settings ignored: " + settings_path(dir) + ": error: expected recent_files[0] to be a string, got 3") !=
-          std::string::npos);
+    CHECK(r.err.find("settings ignored: " + settings_path(dir) +
+                     ": error: expected recent_files[0] to be a string, got 3") != std::string::npos);
     CHECK(recent_names(dir) == std::vector<std::string>{"tiny_figure.bvh"});
 }
 
-TEST_CASE("the app leaves out the cgspeed rest frame, so its marks match motex-cli analyze", "[app][files][rest-frame]") {
+TEST_CASE("the app leaves out the cgspeed rest frame, so its marks match motex-cli analyze",
+          "[app][files][rest-frame]") {
     const std::string dir = scratch_dir("app-files-rest-frame");
     // `motex-cli analyze 07_05.bvh` (which drops the frame): 517 frames, stride boundaries 135,322,507.
     const CommandResult r = run_script(dir, "rest.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "assert-frames 517\n"
-                                       "detect-marks\n"
-                                       "assert-marks 135,322,507\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "assert-frames 517\n"
+                                           "detect-marks\n"
+                                           "assert-marks 135,322,507\n");
     INFO(r.out << r.err);
     CHECK(r.exit_code == 0);
 }

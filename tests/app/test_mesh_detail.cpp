@@ -1,9 +1,7 @@
 // How finely bones and joints are tessellated for their size on screen (render/mesh_detail.h):
 // the coarsest level whose outline stays within a third of a pixel of the true circle.
 #include <catch2/catch.hpp>
-
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/mesh_detail.h"
@@ -41,7 +39,8 @@ TEST_CASE("each size gets the coarsest level that looks round", "[render][mesh-d
 TEST_CASE("the projected radius of a sphere matches projecting its edge", "[render][mesh-detail]") {
     const float fov = glm::radians(35.0f), height = 720.0f;
     const glm::mat4 projection = glm::perspective(fov, 16.0f / 9.0f, 0.05f, 200.0f);
-    const glm::mat4 view = glm::lookAt(glm::vec3(0.0f, 1.0f, 5.0f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    const glm::mat4 view =
+        glm::lookAt(glm::vec3(0.0f, 1.0f, 5.0f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
     const glm::mat4 view_projection = projection * view;
     const glm::vec3 center(0.3f, 1.2f, 0.0f);
     const float radius = 0.1f;
@@ -54,12 +53,13 @@ TEST_CASE("the projected radius of a sphere matches projecting its edge", "[rend
     };
     const float edge_px = screen_y(center + glm::vec3(0.0f, radius, 0.0f)) - screen_y(center);
     CHECK(edge_px == Approx(0.1f / 5.0f / std::tan(fov * 0.5f) * 360.0f).epsilon(0.01));  // about 22.8 px
-    CHECK(r_px >= edge_px);                                                                 // taken at the near side
+    CHECK(r_px >= edge_px);                                                               // taken at the near side
     CHECK(r_px < edge_px * 1.05f);
 
     // Twice as far, half the size; at or behind the eye, the finest level.
     const glm::vec3 farther = center - glm::vec3(0.0f, 0.0f, 5.0f);
-    CHECK(projected_radius_px(view_projection, projection[1][1], farther, radius, height) == Approx(r_px * 0.5f).epsilon(0.03));
+    CHECK(projected_radius_px(view_projection, projection[1][1], farther, radius, height) ==
+          Approx(r_px * 0.5f).epsilon(0.03));
     const glm::vec3 behind(0.0f, 1.0f, 6.0f);
     CHECK(detail_level(projected_radius_px(view_projection, projection[1][1], behind, radius, height)) ==
           int(kMeshDetails.size()) - 1);

@@ -3,7 +3,6 @@
 // map, frame image columns against core's picture), check the provenance view and the metrics
 // after a scripted synthesis, and the PNG exports.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -65,9 +64,7 @@ std::array<int, 3> cell_pixel(const RgbImage& image, const PlotGeometry& g, int 
     return image.at(x, y);
 }
 
-bool saturated(const std::array<int, 3>& p) {
-    return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
-}
+bool saturated(const std::array<int, 3>& p) { return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60; }
 
 int count_pixels(const RgbImage& image, int x0, int y0, int x1, int y1, bool (*keep)(const std::array<int, 3>&)) {
     int n = 0;
@@ -87,7 +84,8 @@ Texture walk_texture() {
 CommandResult run_script(const std::string& dir, const std::string& lines, const std::string& flags) {
     const std::string script = dir + "/plots.script";
     REQUIRE(write_file_atomic(script, lines));
-    return run_app("--script " + shell_quote(script) + " " + flags, "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
+    return run_app("--script " + shell_quote(script) + " " + flags,
+                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
 }
 
 std::string quoted(const std::string& path) { return "\"" + path + "\""; }
@@ -98,13 +96,16 @@ struct BeforeAndAfter {
 
 // Opens the walk, runs the `settings` lines, and screenshots the window (`flags`: panel, size)
 // before and after a synthesis.
-BeforeAndAfter screenshots_around_synthesis(const std::string& dir, const std::string& settings, const std::string& flags) {
-    const CommandResult r = run_script(dir,
-                                       "open " + quoted(kWalk) + "\n" + settings +
-                                           "screenshot " + quoted(dir + "/before.png") + "\n"
-                                           "synthesize\n"
-                                           "screenshot " + quoted(dir + "/after.png") + "\n",
-                                       flags);
+BeforeAndAfter screenshots_around_synthesis(const std::string& dir, const std::string& settings,
+                                            const std::string& flags) {
+    const CommandResult r =
+        run_script(dir,
+                   "open " + quoted(kWalk) + "\n" + settings + "screenshot " + quoted(dir + "/before.png") +
+                       "\n"
+                       "synthesize\n"
+                       "screenshot " +
+                       quoted(dir + "/after.png") + "\n",
+                   flags);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     return {load_png(dir + "/before.png"), load_png(dir + "/after.png")};
@@ -115,7 +116,8 @@ BeforeAndAfter screenshots_around_synthesis(const std::string& dir, const std::s
 TEST_CASE("the correlation heatmap of CMU 07_05 shows the engine's rho in each cell", "[app][plots]") {
     const std::string dir = scratch_dir("app-plots-correlation");
     const std::string png = dir + "/correlation.png";
-    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --panel correlation --size 900x700 " + shell_quote(kWalk));
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --panel correlation --size 900x700 " + shell_quote(kWalk));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     const Texture texture = walk_texture();
@@ -142,8 +144,10 @@ TEST_CASE("the correlation heatmap of CMU 07_05 shows the engine's rho in each c
     REQUIRE(std::abs(uncorrelated.rho) < 0.05);
     REQUIRE(positive.rho > 0.5);
     for (const CorrelationPair& p : {strongest, negative, positive, uncorrelated, CorrelationPair{3, 3, 1.0}}) {
-        INFO(texture_column_name(load_motion(kWalk, as_the_app_opens())->skeleton, texture.columns[size_t(p.a)]) << " / "
-             << texture_column_name(load_motion(kWalk, as_the_app_opens())->skeleton, texture.columns[size_t(p.b)]) << " rho " << p.rho);
+        INFO(texture_column_name(load_motion(kWalk, as_the_app_opens())->skeleton, texture.columns[size_t(p.a)])
+             << " / "
+             << texture_column_name(load_motion(kWalk, as_the_app_opens())->skeleton, texture.columns[size_t(p.b)])
+             << " rho " << p.rho);
         const Rgb8 expected = diverging_color(rho(p.a, p.b));
         const std::array<int, 3> shown = cell_pixel(image, g, p.b, p.a), mirrored = cell_pixel(image, g, p.a, p.b);
         INFO("shown " << shown[0] << "," << shown[1] << "," << shown[2] << " expected " << int(expected[0]) << ","
@@ -159,8 +163,9 @@ TEST_CASE("the frame image panel shows core's frame image, one column per channe
     const std::string dir = scratch_dir("app-plots-frame-image");
     const std::string png = dir + "/frame-image.png";
     const int cursor = 400;
-    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --panel frame-image --size 1000x700 --frame " +
-                                    std::to_string(cursor) + " " + shell_quote(kWalk));
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --panel frame-image --size 1000x700 --frame " +
+                std::to_string(cursor) + " " + shell_quote(kWalk));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     Result<Motion> motion = load_motion(kWalk, as_the_app_opens());
@@ -216,9 +221,8 @@ TEST_CASE("the frame image panel shows core's frame image, one column per channe
 }
 
 TEST_CASE("the provenance view colours a patch synthesis by where each sample came from", "[app][plots]") {
-    const auto [before, after] = screenshots_around_synthesis(scratch_dir("app-plots-provenance"),
-                                                              "set method patch\nset frames 600\n",
-                                                              "--panel provenance --size 800x600");
+    const auto [before, after] = screenshots_around_synthesis(
+        scratch_dir("app-plots-provenance"), "set method patch\nset frames 600\n", "--panel provenance --size 800x600");
     REQUIRE(after.width == 800);
     REQUIRE(before.width == 800);
     // Before: a line of grey text. After: colour over most of the window.
@@ -231,14 +235,14 @@ TEST_CASE("the provenance view colours a patch synthesis by where each sample ca
 }
 
 TEST_CASE("the metrics panel shows the input's and, after a synthesis, the output's metrics", "[app][plots]") {
-    const auto [before, after] =
-        screenshots_around_synthesis(scratch_dir("app-plots-metrics"), "set frames 600\n", "--panel metrics --size 900x500");
+    const auto [before, after] = screenshots_around_synthesis(scratch_dir("app-plots-metrics"), "set frames 600\n",
+                                                              "--panel metrics --size 900x500");
     REQUIRE(after.width == 900);
     // Three equal table columns: the metric names, the input, the output.
     const int input_before = count_pixels(before, 300, 20, 600, 330, light_text);
     const int output_before = count_pixels(before, 600, 20, 900, 330, light_text);
     const int output_after = count_pixels(after, 600, 20, 900, 330, light_text);
-    CHECK(input_before > 400);               // the input's numbers are there from the start
+    CHECK(input_before > 400);                // the input's numbers are there from the start
     CHECK(output_after > 3 * output_before);  // the output's arrive with the synthesis
     CHECK(output_after > 400);
 }
@@ -246,9 +250,11 @@ TEST_CASE("the metrics panel shows the input's and, after a synthesis, the outpu
 TEST_CASE("the PCA panel shows the explained variance and one slider per component", "[app][plots]") {
     const std::string dir = scratch_dir("app-plots-pca");
     const CommandResult r = run_script(dir,
-                                       "open " + quoted(kWalk) + "\n"
-                                       "set method pca\n"
-                                       "screenshot " + quoted(dir + "/pca.png") + "\n",
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "set method pca\n"
+                                           "screenshot " +
+                                           quoted(dir + "/pca.png") + "\n",
                                        "--panel pca --size 800x600");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
@@ -272,8 +278,9 @@ TEST_CASE("Export PNG writes each plot at its stated size", "[app][plots]") {
 
     SECTION("correlation: 8 pixels per cell, the engine's colours") {
         const std::string plot = dir + "/rho.png";
-        const CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel correlation --size 640x480 --export-plot " +
-                                        shell_quote(plot) + " " + shell_quote(kWalk));
+        const CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") +
+                                        " --panel correlation --size 640x480 --export-plot " + shell_quote(plot) + " " +
+                                        shell_quote(kWalk));
         INFO(r.out << r.err);
         REQUIRE(r.exit_code == 0);
         const std::string size = std::to_string(8 * n) + "x" + std::to_string(8 * n);
@@ -283,12 +290,14 @@ TEST_CASE("Export PNG writes each plot at its stated size", "[app][plots]") {
         REQUIRE(image.height == 8 * n);
         const Eigen::MatrixXd rho = pearson_correlation(texture.values);
         for (int a = 0; a < n; a += 7)
-            for (int b = 0; b < n; b += 5) CHECK(close_to(image.at(8 * b + 4, 8 * a + 4), diverging_color(rho(a, b)), 0));
+            for (int b = 0; b < n; b += 5)
+                CHECK(close_to(image.at(8 * b + 4, 8 * a + 4), diverging_color(rho(a, b)), 0));
     }
     SECTION("frame image: 8 x 1 pixels per cell") {
         const std::string plot = dir + "/frames.png";
-        const CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel frame-image --size 640x480 --export-plot " +
-                                        shell_quote(plot) + " " + shell_quote(kWalk));
+        const CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") +
+                                        " --panel frame-image --size 640x480 --export-plot " + shell_quote(plot) + " " +
+                                        shell_quote(kWalk));
         INFO(r.out << r.err);
         REQUIRE(r.exit_code == 0);
         Result<Motion> motion = load_motion(kWalk, as_the_app_opens());
@@ -298,24 +307,26 @@ TEST_CASE("Export PNG writes each plot at its stated size", "[app][plots]") {
     }
     SECTION("curves: 1200 x 400 with the clip's orange curves") {
         const std::string plot = dir + "/curves.png";
-        const CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel curves --size 640x480 --export-plot " +
-                                        shell_quote(plot) + " " + shell_quote(kWalk));
+        const CommandResult r =
+            run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel curves --size 640x480 --export-plot " +
+                    shell_quote(plot) + " " + shell_quote(kWalk));
         INFO(r.out << r.err);
         REQUIRE(r.exit_code == 0);
         CHECK(r.out.find("(1200x400)") != std::string::npos);
         const RgbImage image = load_png(plot);
         REQUIRE(image.width == 1200);
         REQUIRE(image.height == 400);
-        CHECK(count_pixels(image, 0, 0, 1200, 400, [](const std::array<int, 3>& p) { return p[0] > 150 && p[0] > p[2] + 80; }) > 1000);
+        CHECK(count_pixels(image, 0, 0, 1200, 400,
+                           [](const std::array<int, 3>& p) { return p[0] > 150 && p[0] > p[2] + 80; }) > 1000);
     }
     SECTION("bad requests fail with a message and write nothing") {
         const std::string plot = dir + "/none.png";
-        CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel metrics --export-plot " + shell_quote(plot) +
-                                  " " + shell_quote(kWalk));
+        CommandResult r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel metrics --export-plot " +
+                                  shell_quote(plot) + " " + shell_quote(kWalk));
         CHECK(r.exit_code == 1);
         CHECK(r.err.find("expected a panel with a plot") != std::string::npos);
-        r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel provenance --export-plot " + shell_quote(plot) + " " +
-                    shell_quote(kWalk));
+        r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel provenance --export-plot " +
+                    shell_quote(plot) + " " + shell_quote(kWalk));
         CHECK(r.exit_code == 1);
         CHECK(r.err.find("synthesize first") != std::string::npos);
         r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel correlation --export-plot " +
@@ -325,7 +336,8 @@ TEST_CASE("Export PNG writes each plot at its stated size", "[app][plots]") {
         r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --panel heatmap " + shell_quote(kWalk));
         CHECK(r.exit_code == 2);
         CHECK(r.err.find("expected a panel name (frame-image, provenance") != std::string::npos);
-        r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --export-plot " + shell_quote(plot) + " " + shell_quote(kWalk));
+        r = run_app("--screenshot " + shell_quote(dir + "/s.png") + " --export-plot " + shell_quote(plot) + " " +
+                    shell_quote(kWalk));
         CHECK(r.exit_code == 2);
         CHECK(r.err.find("expected --export-plot with --screenshot and --panel") != std::string::npos);
     }
@@ -334,7 +346,8 @@ TEST_CASE("Export PNG writes each plot at its stated size", "[app][plots]") {
 TEST_CASE("--plots docks the plots window at the right and the 3D view keeps the figure left of it", "[app][plots]") {
     const std::string dir = scratch_dir("app-plots-docked");
     const std::string png = dir + "/docked.png";
-    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --plots --size 1280x720 --frame 200 " + shell_quote(kWalk));
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --plots --size 1280x720 --frame 200 " + shell_quote(kWalk));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     const RgbImage image = load_png(png);

@@ -1,19 +1,17 @@
 // Crash recovery end to end: an app session is SIGKILLed from outside after scripted edits
 // reached its autosave; the next start without --recover keeps (offers) the autosave
 // untouched, and the next start with --recover restores the marks, trims and parameters.
-#include <catch2/catch.hpp>
-
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <thread>
-
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "app/app_test_support.h"
 #include "core/io/atomic_file.h"
@@ -33,7 +31,8 @@ std::string quoted(const std::string& path) { return "\"" + path + "\""; }
 // The app's command line as run_app builds it, for a process we start and kill ourselves:
 // the app itself (not xvfb-run) writes its pid to `pid_file` and becomes the process we kill.
 std::string app_command_line(const std::string& arguments, const std::string& state_home, const std::string& pid_file) {
-    const std::string app = "echo $$ >" + shell_quote(pid_file) + "; exec " + shell_quote(MOTEX_APP_PATH) + " " + arguments;
+    const std::string app =
+        "echo $$ >" + shell_quote(pid_file) + "; exec " + shell_quote(MOTEX_APP_PATH) + " " + arguments;
     return app_sanitizer_environment() + "XDG_STATE_HOME=" + shell_quote(state_home) + " " + virtual_display_prefix() +
            "sh -c " + shell_quote(app) + " >/dev/null 2>&1 </dev/null";
 }
@@ -80,12 +79,14 @@ struct Killed {
 // while it is busy in a long synthesis (so the kill, not the script, ends it).
 Killed run_and_kill(const std::string& dir, const std::string& script) {
     const std::string pid_file = dir + "/app.pid";
-    const pid_t shell = spawn_shell(app_command_line("--script " + shell_quote(script) + " --size 640x400 "
-                                                     "--autosave-interval 0",
+    const pid_t shell = spawn_shell(app_command_line("--script " + shell_quote(script) +
+                                                         " --size 640x400 "
+                                                         "--autosave-interval 0",
                                                      dir + "/state", pid_file));
     const std::string autosave = dir + "/state/motex/autosave.motex.json";
     Killed result;
-    result.autosaved = wait_for(120.0, [&] { return pid_in(pid_file) > 0 && !autosave_with(autosave, "pixel").is_null(); });
+    result.autosaved =
+        wait_for(120.0, [&] { return pid_in(pid_file) > 0 && !autosave_with(autosave, "pixel").is_null(); });
     const pid_t app = pid_in(pid_file);
     if (app > 0) ::kill(app, SIGKILL);
     int status = 0;
@@ -106,19 +107,21 @@ TEST_CASE("an app SIGKILLed after autosaving edits is recovered with its marks, 
     const std::string script = dir + "/edit.script";
     // The last edits make the synthesis long (200000 pixel frames), so the kill lands while
     // the app is busy, after the autosave of every edit.
-    REQUIRE(write_file_atomic(script, "open " + quoted(kWalk) + "\n"
-                                      "add-mark 100\n"
-                                      "add-mark 230\n"
-                                      "add-mark 360\n"
-                                      "move-mark 230 225\n"
-                                      "trim 12 480\n"
-                                      "in-place on\n"
-                                      "set overlap 30\n"
-                                      "set seed 7\n"
-                                      "set frames 200000\n"
-                                      "set method pixel\n"
-                                      "synthesize\n"
-                                      "save-project " + quoted(dir + "/never.motex.json") + "\n"));
+    REQUIRE(write_file_atomic(script, "open " + quoted(kWalk) +
+                                          "\n"
+                                          "add-mark 100\n"
+                                          "add-mark 230\n"
+                                          "add-mark 360\n"
+                                          "move-mark 230 225\n"
+                                          "trim 12 480\n"
+                                          "in-place on\n"
+                                          "set overlap 30\n"
+                                          "set seed 7\n"
+                                          "set frames 200000\n"
+                                          "set method pixel\n"
+                                          "synthesize\n"
+                                          "save-project " +
+                                          quoted(dir + "/never.motex.json") + "\n"));
     const Killed killed = run_and_kill(dir, script);
     CHECK(killed.autosaved);
     CHECK(killed.killed);
@@ -134,8 +137,9 @@ TEST_CASE("an app SIGKILLed after autosaving edits is recovered with its marks, 
         // A session that does not edit. (One that opens a clip and edits currently overwrites the
         // crash's autosave and its clean exit deletes it: reported, app/model/autosave.cpp.)
         REQUIRE(write_file_atomic(dir + "/fresh.script", "assert-marks none\nassert-clean\n"));
-        const CommandResult other = run_app("--script " + shell_quote(dir + "/fresh.script") + " --size 640x400 "
-                                            "--autosave-interval 3600",
+        const CommandResult other = run_app("--script " + shell_quote(dir + "/fresh.script") +
+                                                " --size 640x400 "
+                                                "--autosave-interval 3600",
                                             "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
         INFO(other.out << other.err);
         CHECK(other.exit_code == 0);
@@ -149,7 +153,8 @@ TEST_CASE("an app SIGKILLed after autosaving edits is recovered with its marks, 
 #ifdef MOTEX_SANITIZED
             "ASAN_OPTIONS=detect_leaks=0 "
 #endif
-            "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " " +
+            "XDG_STATE_HOME=" +
+            shell_quote(dir + "/state") + " " +
             ((std::getenv("DISPLAY") == nullptr || *std::getenv("DISPLAY") == '\0')
                  ? "xvfb-run -a -s " + shell_quote("-screen 0 1280x800x24") + " "
                  : std::string()) +
@@ -161,13 +166,16 @@ TEST_CASE("an app SIGKILLed after autosaving edits is recovered with its marks, 
 
     SECTION("--recover restores every edit, unsaved, and the clean exit removes the autosave") {
         const std::string project = dir + "/recovered.motex.json";
-        REQUIRE(write_file_atomic(dir + "/recover.script", "assert-marks 100,225,360\n"
-                                                           "assert-dirty\n"
-                                                           "save-project " + quoted(project) + "\n"
-                                                           "assert-clean\n"));
-        const CommandResult recovered = run_app("--script " + shell_quote(dir + "/recover.script") +
-                                                    " --size 640x400 --recover",
-                                                "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
+        REQUIRE(write_file_atomic(dir + "/recover.script",
+                                  "assert-marks 100,225,360\n"
+                                  "assert-dirty\n"
+                                  "save-project " +
+                                      quoted(project) +
+                                      "\n"
+                                      "assert-clean\n"));
+        const CommandResult recovered =
+            run_app("--script " + shell_quote(dir + "/recover.script") + " --size 640x400 --recover",
+                    "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " ");
         INFO(recovered.out << recovered.err);
         CHECK(recovered.exit_code == 0);
         CHECK(recovered.out.find("recovered 1 clip(s)") != std::string::npos);

@@ -2,7 +2,6 @@
 // driven with made-up frame times: it must go down while frames run over budget (the scale,
 // then the samples), come back up when the finer level fits, and not flicker between two.
 #include <catch2/catch.hpp>
-
 #include <limits>
 #include <set>
 
@@ -15,12 +14,14 @@ namespace {
 
 // A frame whose time is `fixed_ms` plus `pixel_ms` at full quality, scaled with the pixel cost.
 double frame_ms(const ResolutionController& c, double fixed_ms, double pixel_ms) {
-    return fixed_ms + pixel_ms * ResolutionController::relative_cost(c.quality()) / ResolutionController::relative_cost({});
+    return fixed_ms +
+           pixel_ms * ResolutionController::relative_cost(c.quality()) / ResolutionController::relative_cost({});
 }
 
 }  // namespace
 
-TEST_CASE("the render scale starts at full, falls while frames are slow and stops at its floor", "[scene-target][resolution]") {
+TEST_CASE("the render scale starts at full, falls while frames are slow and stops at its floor",
+          "[scene-target][resolution]") {
     ResolutionController c(16.7);
     CHECK(c.scale() == 1.0f);
     for (int i = 0; i < 3; ++i) c.add_frame(40.0);

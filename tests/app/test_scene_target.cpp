@@ -3,7 +3,6 @@
 // resolved and stretched over the view's rectangle of the window. At half scale the figure must
 // stand where it stands at full scale, in the window's view rectangle above the timeline.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,8 +19,9 @@ constexpr int kWidth = 960, kHeight = 600;
 
 RgbImage screenshot(const std::string& dir, const std::string& name, const std::string& flags) {
     const std::string png = dir + "/" + name + ".png";
-    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 200 --size " + std::to_string(kWidth) + "x" +
-                                    std::to_string(kHeight) + " " + flags + " " + shell_quote(kWalk));
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --frame 200 --size " + std::to_string(kWidth) + "x" +
+                std::to_string(kHeight) + " " + flags + " " + shell_quote(kWalk));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.err.find("error") == std::string::npos);
@@ -48,8 +48,8 @@ TEST_CASE("at --render-scale 0.5 the skeleton stands where it stands at full sca
     const PixelRegion view{0, 0, kWidth, kHeight - kTimelineHeight};
 
     const BonePixels a = count_bone_pixels(full, view), b = count_bone_pixels(half, view);
-    INFO("full: " << a.count << " bone pixels around (" << a.centroid_x << ", " << a.centroid_y << "); half: " << b.count
-                  << " around (" << b.centroid_x << ", " << b.centroid_y << ")");
+    INFO("full: " << a.count << " bone pixels around (" << a.centroid_x << ", " << a.centroid_y
+                  << "); half: " << b.count << " around (" << b.centroid_x << ", " << b.centroid_y << ")");
     REQUIRE(a.count > 1500);
     // Not blank, and the same figure: about as many bone pixels, centred within a few pixels.
     CHECK(b.count > a.count * 7 / 10);
@@ -66,7 +66,8 @@ TEST_CASE("at --render-scale 0.5 the skeleton stands where it stands at full sca
     CHECK(half_detail < 0.9 * full_detail);
 }
 
-TEST_CASE("the default screenshot is full scale, and a full fixed scale draws the same picture", "[app][scene-target]") {
+TEST_CASE("the default screenshot is full scale, and a full fixed scale draws the same picture",
+          "[app][scene-target]") {
     const std::string dir = scratch_dir("app-scene-target-full");
     const RgbImage by_default = screenshot(dir, "default", "");
     const RgbImage fixed = screenshot(dir, "fixed", "--render-scale 1");
@@ -118,11 +119,13 @@ long skeleton_triangles(const std::string& benchmark_output) {
     return std::atol(benchmark_output.c_str() + start + 1);
 }
 
-TEST_CASE("a view rendered at a lower scale draws its skeletons with fewer triangles", "[app][scene-target][benchmark]") {
+TEST_CASE("a view rendered at a lower scale draws its skeletons with fewer triangles",
+          "[app][scene-target][benchmark]") {
     long triangles[2] = {0, 0};
     const char* scales[2] = {"1", "0.25"};
     for (int i = 0; i < 2; ++i) {
-        const CommandResult r = run_app(std::string("--benchmark 2 --size 1280x720 --render-scale ") + scales[i] + " " + shell_quote(kWalk));
+        const CommandResult r = run_app(std::string("--benchmark 2 --size 1280x720 --render-scale ") + scales[i] + " " +
+                                        shell_quote(kWalk));
         INFO(r.out << r.err);
         REQUIRE(r.exit_code == 0);
         triangles[i] = skeleton_triangles(r.out);
@@ -136,7 +139,8 @@ TEST_CASE("a view rendered at a lower scale draws its skeletons with fewer trian
 
 TEST_CASE("a bad --render-scale is refused with a clear message", "[app][scene-target][invalid]") {
     for (const char* bad : {"0.2", "1.5", "0", "-1", "half", "0.5x"}) {
-        const CommandResult r = run_app(std::string("--screenshot never.png --render-scale ") + bad + " " + shell_quote(kWalk));
+        const CommandResult r =
+            run_app(std::string("--screenshot never.png --render-scale ") + bad + " " + shell_quote(kWalk));
         INFO(bad << ": " << r.err);
         CHECK(r.exit_code == 2);
         CHECK(r.err.find("expected a render scale (0.25 to 1) after --render-scale") != std::string::npos);
@@ -146,7 +150,8 @@ TEST_CASE("a bad --render-scale is refused with a clear message", "[app][scene-t
     CHECK(missing.err.find("expected a render scale (0.25 to 1) after --render-scale") != std::string::npos);
 }
 
-TEST_CASE("--play-for plays the clip in the window, prints its frame times and saves nothing", "[app][scene-target][window]") {
+TEST_CASE("--play-for plays the clip in the window, prints its frame times and saves nothing",
+          "[app][scene-target][window]") {
     const std::string dir = scratch_dir("play_for");
     const std::string environment =
         "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ";
@@ -160,7 +165,8 @@ TEST_CASE("--play-for plays the clip in the window, prints its frame times and s
     const int frames = std::atoi(r.out.c_str());
     CHECK(frames >= 5);
     int rendered = 0;
-    for (size_t x = r.out.find(" x ", r.out.find("render scale ")); x != std::string::npos; x = r.out.find(" x ", x + 3))
+    for (size_t x = r.out.find(" x ", r.out.find("render scale ")); x != std::string::npos;
+         x = r.out.find(" x ", x + 3))
         rendered += std::atoi(r.out.c_str() + x + 3);
     CHECK(rendered > frames / 2);
     CHECK(r.out.find("wall ") != std::string::npos);

@@ -1,8 +1,7 @@
 // The app's headless screenshot mode, end to end: motex renders one frame of its whole
 // window (3D view + ImGui) into a PNG, and we check what is in the picture.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>

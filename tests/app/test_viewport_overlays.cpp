@@ -2,10 +2,9 @@
 // foot-contact markers and stride marks on and off (set-view) and takes screenshots of the
 // 3D view alone (--panel viewport), and we look for each overlay's colour in the picture
 // (app/viewport_overlays.h overlay_colors) where it belongs, and for its absence when off.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <functional>
 #include <string>
 
@@ -63,8 +62,9 @@ std::string quoted(const std::string& path) { return "\"" + path + "\""; }
 CommandResult run_script(const std::string& dir, const std::string& lines) {
     const std::string script = dir + "/overlays.script";
     REQUIRE(motex::write_file_atomic(script, lines));
-    return run_app("--script " + shell_quote(script) + " --size 960x600 --panel viewport",
-                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
+    return run_app(
+        "--script " + shell_quote(script) + " --size 960x600 --panel viewport",
+        "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
 }
 
 }  // namespace
@@ -72,15 +72,17 @@ CommandResult run_script(const std::string& dir, const std::string& lines) {
 // One script, one set of pictures, checked in turn (no SECTIONs: each would run the app again).
 TEST_CASE("bone trails, foot contacts and stride marks show in the 3D view, each only when on", "[app][overlays]") {
     const std::string dir = scratch_dir("app-viewport-overlays");
-    const auto shot = [&](const std::string& name) { return "screenshot " + quoted(dir + "/" + name + ".png") + " --frame 200\n"; };
-    const CommandResult r = run_script(dir, "open " + quoted(kWalk) + "\n"
-                                            "set-view trails off\nset-view contacts off\nset-view stride-marks off\n" +
-                                                shot("none") +
-                                                "set-view trails on\n" + shot("trails") +
-                                                "set-view trails off\nset-view contacts on\n" + shot("contacts") +
-                                                "set-view contacts off\nset-view stride-marks on\n" + shot("marks-before") +
-                                                "detect-marks\n" + shot("marks-after") +
-                                                "set-view stride-marks off\n" + shot("marks-off"));
+    const auto shot = [&](const std::string& name) {
+        return "screenshot " + quoted(dir + "/" + name + ".png") + " --frame 200\n";
+    };
+    const CommandResult r =
+        run_script(dir, "open " + quoted(kWalk) +
+                            "\n"
+                            "set-view trails off\nset-view contacts off\nset-view stride-marks off\n" +
+                            shot("none") + "set-view trails on\n" + shot("trails") +
+                            "set-view trails off\nset-view contacts on\n" + shot("contacts") +
+                            "set-view contacts off\nset-view stride-marks on\n" + shot("marks-before") +
+                            "detect-marks\n" + shot("marks-after") + "set-view stride-marks off\n" + shot("marks-off"));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.err.find("GL error") == std::string::npos);
@@ -99,9 +101,9 @@ TEST_CASE("bone trails, foot contacts and stride marks show in the 3D view, each
     {  // trails follow the feet and the hips, back and ahead of the walker
         const RgbImage image = load_png(dir + "/trails.png");
         const Found trail = find(image, is_trail);
-        INFO("trail pixels " << trail.count << " x " << trail.min_x << ".." << trail.max_x << " y " << trail.min_y << ".."
-                             << trail.max_y << "; figure x " << figure.min_x << ".." << figure.max_x << " y " << figure.min_y
-                             << ".." << figure.max_y);
+        INFO("trail pixels " << trail.count << " x " << trail.min_x << ".." << trail.max_x << " y " << trail.min_y
+                             << ".." << trail.max_y << "; figure x " << figure.min_x << ".." << figure.max_x << " y "
+                             << figure.min_y << ".." << figure.max_y);
         CHECK(trail.count > 700);
         // Where the walker was a second ago and will be in half a second: well beyond the figure
         // on both sides along the walk.
@@ -171,8 +173,9 @@ TEST_CASE("--skeletons draws the clip several times and is checked", "[app][over
         int bone[2] = {0, 0};
         for (int i = 0; i < 2; ++i) {
             const std::string png = dir + "/k" + std::to_string(i) + ".png";
-            const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 960x600 --panel viewport " +
-                                            std::string(i == 0 ? "" : "--skeletons 4 ") + shell_quote(kWalk));
+            const CommandResult r =
+                run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 960x600 --panel viewport " +
+                        std::string(i == 0 ? "" : "--skeletons 4 ") + shell_quote(kWalk));
             INFO(r.out << r.err);
             REQUIRE(r.exit_code == 0);
             bone[i] = find(load_png(png), is_bone).count;

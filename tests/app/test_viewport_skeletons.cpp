@@ -3,9 +3,8 @@
 // count) would drop whole copies. Screenshots of the view alone for K and K - 1 copies of
 // CMU 07_05 show which bone pixels copy K adds; each copy must add its own figure, in a place
 // of its own.
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -20,8 +19,9 @@ const std::string kWalk = mocap("cmu-bvh/motion-viewer/07_05.bvh");
 
 RgbImage screenshot(const std::string& dir, int skeletons) {
     const std::string png = dir + "/k" + std::to_string(skeletons) + ".png";
-    const CommandResult r = run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 640x400 --panel viewport --skeletons " +
-                                    std::to_string(skeletons) + " " + shell_quote(kWalk));
+    const CommandResult r =
+        run_app("--screenshot " + shell_quote(png) + " --frame 200 --size 640x400 --panel viewport --skeletons " +
+                std::to_string(skeletons) + " " + shell_quote(kWalk));
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     RgbImage image = load_png(png);
@@ -32,7 +32,8 @@ RgbImage screenshot(const std::string& dir, int skeletons) {
 
 // The bone pixels that copy K adds: bone with K copies and not with K - 1.
 BonePixels bone_pixels_added(const RgbImage& before, const RgbImage& after) {
-    return count_bone_pixels(after, {0, 0, after.width, after.height}, [&](int x, int y) { return !is_bone_colour(before.at(x, y)); });
+    return count_bone_pixels(after, {0, 0, after.width, after.height},
+                             [&](int x, int y) { return !is_bone_colour(before.at(x, y)); });
 }
 
 }  // namespace
@@ -51,7 +52,8 @@ TEST_CASE("each copy of --skeletons K adds its own figure in its own place", "[a
     std::vector<BonePixels> added;
     for (size_t i = 1; i < counts.size(); ++i) {
         const BonePixels a = bone_pixels_added(images[i - 1], images[i]);
-        INFO("copy " << counts[i] << " adds " << a.count << " bone pixels around (" << a.centroid_x << ", " << a.centroid_y << ")");
+        INFO("copy " << counts[i] << " adds " << a.count << " bone pixels around (" << a.centroid_x << ", "
+                     << a.centroid_y << ")");
         // A copy stands at most a few metres farther than the clip: at least a tenth of its pixels.
         CHECK(a.count > one / 10);
         added.push_back(a);
@@ -60,7 +62,8 @@ TEST_CASE("each copy of --skeletons K adds its own figure in its own place", "[a
     // Each copy stands somewhere else: the centres of what they add are tens of pixels apart.
     for (size_t i = 0; i < added.size(); ++i)
         for (size_t j = i + 1; j < added.size(); ++j) {
-            const double distance = std::hypot(added[i].centroid_x - added[j].centroid_x, added[i].centroid_y - added[j].centroid_y);
+            const double distance =
+                std::hypot(added[i].centroid_x - added[j].centroid_x, added[i].centroid_y - added[j].centroid_y);
             INFO("copies " << i + 2 << " and " << j + 2 << " add pixels " << distance << " px apart");
             CHECK(distance > 20.0);
         }
@@ -68,7 +71,8 @@ TEST_CASE("each copy of --skeletons K adds its own figure in its own place", "[a
     CHECK(count_bone_pixels(images.back()).count > count_bone_pixels(images[3]).count + one / 4);
 }
 
-TEST_CASE("--skeletons also opens the interactive window with K copies, and bad counts are refused", "[app][viewport][skeletons][invalid]") {
+TEST_CASE("--skeletons also opens the interactive window with K copies, and bad counts are refused",
+          "[app][viewport][skeletons][invalid]") {
     // The interactive window cannot be driven from a test; its command line is the same parser.
     for (const char* bad : {"0", "65", "-1", "4x"}) {
         const CommandResult r = run_app(std::string("--skeletons ") + bad + " " + shell_quote(kWalk));

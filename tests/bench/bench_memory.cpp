@@ -53,8 +53,8 @@ int make_long_walk(const std::string& output, double minutes) {
         std::fprintf(stderr, "%s\n", walks.error().to_string().c_str());
         return 1;
     }
-    Result<Motion> first = load_motion(std::string(MOTEX_MOCAP_DIR) + "/cmu-bvh/motion-viewer/07_01.bvh",
-                                       LoadOptions{"", 0.0, true});
+    Result<Motion> first =
+        load_motion(std::string(MOTEX_MOCAP_DIR) + "/cmu-bvh/motion-viewer/07_01.bvh", LoadOptions{"", 0.0, true});
     if (!first) return 1;
     first->fps = kFps;
     const long frames = std::lround(minutes * 60.0 * kFps);

@@ -45,8 +45,8 @@ int main() {
                         r.jerk.p99_m_s3, r.elapsed_ms);
             continue;
         }
-        std::printf("%s: skate %.4f sliding %.3f mm mean jerk %.0f p99 %.0f m/s^3, %.1f ms\n", clip.path, r.skate->ratio,
-                    r.skate->sliding_mm, r.jerk.mean_m_s3, r.jerk.p99_m_s3, r.elapsed_ms);
+        std::printf("%s: skate %.4f sliding %.3f mm mean jerk %.0f p99 %.0f m/s^3, %.1f ms\n", clip.path,
+                    r.skate->ratio, r.skate->sliding_mm, r.jerk.mean_m_s3, r.jerk.p99_m_s3, r.elapsed_ms);
     }
     return 0;
 }

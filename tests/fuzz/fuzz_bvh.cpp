@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!check_bvh_writable(*motion).ok()) return 0;
     Result<Motion> back = parse_bvh(write_bvh(*motion), "fuzz-written.bvh");
     fuzz::expect(back.ok(), "write_bvh wrote a file parse_bvh rejects");
-    fuzz::expect(back->skeleton.joint_count() == motion->skeleton.joint_count(), "BVH round trip changed the joint count");
+    fuzz::expect(back->skeleton.joint_count() == motion->skeleton.joint_count(),
+                 "BVH round trip changed the joint count");
     fuzz::expect(back->frame_count() == motion->frame_count(), "BVH round trip changed the frame count");
     fuzz::expect(back->channel_count() == motion->channel_count(), "BVH round trip changed the channel count");
     return 0;

@@ -32,7 +32,8 @@ void check_numbers(std::string_view text) {
         if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
         long long reference = 0;
         const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), reference);
-        fuzz::expect(ec == std::errc() && end == digits.data() + digits.size(), "parse_int accepted what from_chars rejects");
+        fuzz::expect(ec == std::errc() && end == digits.data() + digits.size(),
+                     "parse_int accepted what from_chars rejects");
         fuzz::expect(reference == i, "parse_int and from_chars disagree");
     }
 }
@@ -63,7 +64,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0) return 0;
     // Frame counts from 1 to about 2^31 (a few common small ones, then powers of two).
     const int selector = data[0];
-    const int frame_count = selector < 128 ? selector + 1 : int(std::min<long long>((1LL << ((selector - 128) % 32)) + 1, 0x7fffffff));
+    const int frame_count =
+        selector < 128 ? selector + 1 : int(std::min<long long>((1LL << ((selector - 128) % 32)) + 1, 0x7fffffff));
     const std::string_view text = fuzz::as_text(data + 1, size - 1);
     check_numbers(text);
     check_frame_list(text, frame_count);

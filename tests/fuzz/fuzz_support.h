@@ -9,7 +9,9 @@
 
 namespace motex::fuzz {
 
-inline std::string_view as_text(const uint8_t* data, size_t size) { return {reinterpret_cast<const char*>(data), size}; }
+inline std::string_view as_text(const uint8_t* data, size_t size) {
+    return {reinterpret_cast<const char*>(data), size};
+}
 
 // Reports a broken contract and aborts (libFuzzer writes the input to crash-<sha1>).
 [[noreturn]] inline void contract_broken(const char* what) {

@@ -42,7 +42,7 @@ Result<Document> load_document(const std::string& path) {
 Result<Document> make_document(const std::string& path, Motion motion) {
     if (motion.frame_count() == 0) return make_error(path, "expected at least one frame of motion, found none");
     if (motion.skeleton.joint_count() == 0) return make_error(path, "expected at least one joint, found none");
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(path, problem);
+    if (Status valid = motion.validate(); !valid) return make_error(path, valid.error().message);
 
     Document doc;
     doc.path = path;

@@ -51,14 +51,14 @@ void Motion::unwrap_angles() {
     }
 }
 
-std::string Motion::validate() const {
-    if (std::string s = skeleton.validate(); !s.empty()) return s;
+Status Motion::validate() const {
+    if (Status valid = skeleton.validate(); !valid) return valid;
     if (channel_count() != skeleton.channel_count())
-        return "frame image has " + std::to_string(channel_count()) + " columns, skeleton has " +
-               std::to_string(skeleton.channel_count()) + " channels";
-    if (!(fps > 0.0) || !std::isfinite(fps)) return "frame rate must be positive";
-    if (!frames.allFinite()) return "frame image holds a non-finite value";
-    return {};
+        return engine_error("frame image has " + std::to_string(channel_count()) + " columns, skeleton has " +
+                            std::to_string(skeleton.channel_count()) + " channels");
+    if (!(fps > 0.0) || !std::isfinite(fps)) return engine_error("frame rate must be positive");
+    if (!frames.allFinite()) return engine_error("frame image holds a non-finite value");
+    return Ok{};
 }
 
 namespace {

@@ -56,8 +56,8 @@ struct Motion {
     // Shifts every rotation column by multiples of 360 so no frame-to-frame step exceeds
     // 180 degrees. Importers call it; distances, averages and PCA need it.
     void unwrap_angles();
-    // Empty when frames, skeleton and columns agree and every value is finite.
-    std::string validate() const;
+    // Ok when frames, skeleton and columns agree and every value is finite.
+    Status validate() const;
 };
 
 // Guesses the unit from the rest-pose height of a standing skeleton, picking among

@@ -45,19 +45,19 @@ void Skeleton::assign_columns() {
     }
 }
 
-std::string Skeleton::validate() const {
+Status Skeleton::validate() const {
     std::unordered_set<std::string> names;
     int column = 0;
     for (int i = 0; i < joint_count(); ++i) {
         const Joint& j = joints[i];
-        if (j.parent >= i) return "joint '" + j.name + "' comes before its parent";
-        if (i > 0 && j.parent < 0 && joints[0].parent >= 0) return "joint '" + j.name + "' has no parent";
-        if (!names.insert(j.name).second) return "joint name '" + j.name + "' is used twice";
-        if (j.first_column != column) return "joint '" + j.name + "' has a wrong first column";
-        if (j.is_end_site && !j.channels.empty()) return "end site '" + j.name + "' has channels";
+        if (j.parent >= i) return engine_error("joint '" + j.name + "' comes before its parent");
+        if (i > 0 && j.parent < 0 && joints[0].parent >= 0) return engine_error("joint '" + j.name + "' has no parent");
+        if (!names.insert(j.name).second) return engine_error("joint name '" + j.name + "' is used twice");
+        if (j.first_column != column) return engine_error("joint '" + j.name + "' has a wrong first column");
+        if (j.is_end_site && !j.channels.empty()) return engine_error("end site '" + j.name + "' has channels");
         column += static_cast<int>(j.channels.size());
     }
-    return {};
+    return Ok{};
 }
 
 }  // namespace motex

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/math.h"
 
 namespace motex {
@@ -53,9 +54,9 @@ public:
 
     // Assigns first_column in joint order. Call after editing channels.
     void assign_columns();
-    // Empty when the skeleton is well formed (parents before children, names unique,
-    // columns contiguous); otherwise says what is wrong.
-    std::string validate() const;
+    // Ok when the skeleton is well formed (parents before children, names unique,
+    // columns contiguous); otherwise an error saying what is wrong.
+    Status validate() const;
 };
 
 }  // namespace motex

@@ -176,7 +176,7 @@ TEST_CASE("a hand-made AMC gives the joint positions worked out by hand", "[asf]
     CHECK(m->frame_count() == 2);
     CHECK(m->fps == 60.0);
     CHECK(m->source_format == "asf/amc");
-    CHECK(m->validate().empty());
+    CHECK(m->validate().ok());
     const PoseTrack track = forward_kinematics(*m);
     // Frame 1: thigh rx 90 inside Rz(90) is a 90 degree turn about +Y; the shin (0 0 3)
     // then points along +X.
@@ -213,7 +213,7 @@ TEST_CASE("every CMU ASF loads with 30 bones, the root and 7 end sites", "[asf]"
         CHECK(s.animated_joint_count() == 31);
         CHECK(s.joint_count() == 38);
         CHECK(s.channel_count() == 62);
-        CHECK(s.validate().empty());
+        CHECK(s.validate().ok());
         CHECK(asf->unit.name == "cmu");
         CHECK(asf->warnings.empty());
         CHECK(joint_named(s, "lhipjoint").channels.empty());
@@ -256,7 +256,7 @@ TEST_CASE("every CMU AMC loads with its frame count", "[amc]") {
         CHECK(m->fps == 120.0);
         CHECK(m->unit.name == "cmu");
         CHECK(m->up_axis == UpAxis::Y);
-        CHECK(m->validate().empty());
+        CHECK(m->validate().ok());
         CHECK(m->warnings.empty());
     }
 }
@@ -347,7 +347,7 @@ TEST_CASE("baking joint axes keeps FK of 07_05 and 131_04", "[bake]") {
         Result<Motion> m = load_amc(mocap(clip.amc), mocap(clip.asf));
         REQUIRE_OK(m);
         const Motion baked = bake_joint_axes(*m);
-        REQUIRE(baked.validate().empty());
+        REQUIRE(baked.validate().ok());
         CHECK(baked.frame_count() == clip.frames);
         int baked_joints = 0;
         for (int j = 0; j < baked.skeleton.joint_count(); ++j) {
@@ -612,7 +612,7 @@ TEST_CASE("every prefix of an ASF and an AMC is a value or an error, never a cra
         INFO("prefix " << n << ": " << error_of(r));
         if (r.ok()) {
             ++loaded;
-            CHECK(r->validate().empty());
+            CHECK(r->validate().ok());
             CHECK(r->frame_count() >= 1);
             CHECK(r->frame_count() <= 3);
         } else {

@@ -189,7 +189,7 @@ TEST_CASE("every real BVH loads with the README's frame, joint and channel count
         CHECK(m.fps == Approx(1.0 / f.frame_time).epsilon(1e-12));
         CHECK(m.warnings.size() == f.warnings);
         CHECK(m.source_format == "bvh");
-        CHECK(m.validate().empty());
+        CHECK(m.validate().ok());
         CHECK(m.skeleton.joints[0].parent == -1);
     }
     // A .bvh added to the shared folders must be added to the table too.
@@ -370,7 +370,7 @@ TEST_CASE("end site names never collide with the file's own names", "[bvh]") {
     const Motion m = parse_ok(join_lines(lines));
     CHECK(m.skeleton.joints[1].name == "Hips_end");
     CHECK(m.skeleton.joints[2].name == "Hips_end_end");
-    CHECK(m.validate().empty());
+    CHECK(m.validate().ok());
 }
 
 TEST_CASE("a Frames: count off by a little is a warning, and the rows win", "[bvh]") {

@@ -207,7 +207,7 @@ TEST_CASE("cleanup rejects bad input", "[cleanup]") {
         joint.channels.clear();
         m.skeleton.assign_columns();
         m.frames = frames;
-        REQUIRE(m.validate().empty());
+        REQUIRE(m.validate().ok());
         Result<CleanupReport> r = cleanup_feet(m);
         REQUIRE_FALSE(r);
         CHECK(r.error().message.find("expected rotation channels on the hip and knee above the left ankle") == 0);

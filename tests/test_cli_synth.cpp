@@ -153,3 +153,25 @@ TEST_CASE("analyze finds the strides of a real walk and agrees with the cycle pe
     CHECK(text.out.find("strides") != std::string::npos);
     CHECK(text.out.find("foot skate") != std::string::npos);
 }
+
+TEST_CASE("synth shows its progress on a terminal, and none when stderr is not one") {
+    // joint at 2400 frames runs for about a second: long enough for the progress line (0.3 s).
+    const std::string dir = scratch_dir("cli-synth-progress");
+    const std::string arguments = "--method joint --frames 2400 -o " + shell_quote(dir + "/walk.bvh");
+
+    const CommandResult captured = synth(arguments);
+    REQUIRE(captured.exit_code == 0);
+    CHECK(captured.err.find('%') == std::string::npos);
+    CHECK(captured.err.find('\r') == std::string::npos);
+
+    // script(1) gives the command a terminal and records what it wrote there.
+    const std::string command = shell_quote(MOTEX_CLI_PATH) + " synth " + shell_quote(kWalk) + " " + arguments;
+    const CommandResult on_terminal =
+        run_command("script -qec " + shell_quote(command) + " " + shell_quote(dir + "/terminal.txt"));
+    REQUIRE(on_terminal.exit_code == 0);
+    const std::string transcript = read_file(dir + "/terminal.txt");
+    INFO(transcript);
+    CHECK(transcript.find("synthesizing") != std::string::npos);
+    CHECK(transcript.find('%') != std::string::npos);
+    CHECK(transcript.find("wrote ") != std::string::npos);
+}

@@ -35,7 +35,7 @@ Skeleton three_joint_chain() {
 
 TEST_CASE("a hand-built skeleton validates and lays out its columns", "[fk]") {
     Skeleton s = three_joint_chain();
-    CHECK(s.validate().empty());
+    CHECK(s.validate().ok());
     CHECK(s.channel_count() == 9);
     CHECK(s.joints[1].first_column == 6);
     CHECK(s.animated_joint_count() == 2);
@@ -43,10 +43,10 @@ TEST_CASE("a hand-built skeleton validates and lays out its columns", "[fk]") {
     CHECK_FALSE(s.find("nope").has_value());
 
     s.joints[2].parent = 2;
-    CHECK_FALSE(s.validate().empty());
+    CHECK_FALSE(s.validate().ok());
     s = three_joint_chain();
     s.joints[2].name = "spine";
-    CHECK(s.validate().find("twice") != std::string::npos);
+    CHECK(s.validate().error().message.find("twice") != std::string::npos);
 }
 
 TEST_CASE("world positions follow rotations down the chain", "[fk]") {
@@ -109,7 +109,7 @@ TEST_CASE("unwrap_angles removes 360 degree jumps from rotation columns only", "
     CHECK(m.frames(1, 3) == Approx(181.0));
     CHECK(m.frames(2, 3) == Approx(190.0));
     CHECK(m.frames(1, 0) == Approx(400.0));
-    CHECK(m.validate().empty());
+    CHECK(m.validate().ok());
     CHECK(m.column_name(7) == "spine.Yrotation");
     CHECK(m.column_of(1, ChannelType::Xrotation) == 8);
     CHECK(m.column_of(2, ChannelType::Xrotation) == -1);

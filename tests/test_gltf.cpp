@@ -299,7 +299,7 @@ TEST_CASE("glTF samples import with the skin's joints and the sampled duration",
     CHECK(cesium.unit.metres_per_unit == 1.0);
     CHECK(cesium.up_axis == UpAxis::Y);
     CHECK(cesium.source_format == "gltf");
-    CHECK(cesium.validate().empty());
+    CHECK(cesium.validate().ok());
     // One root (node 2, nameless in the file). Every joint rotates; besides the root, the
     // translation keys of nodes 3, 7, 11, 13 and 16 move 0.4 to 3 mm off their rest values.
     CHECK(cesium.skeleton.joints[0].name == "node_2");

@@ -121,5 +121,5 @@ TEST_CASE("resampling keeps the duration and the pose at shared instants", "[res
         const Vec3 between = 0.5 * (original.at(100, j).position + original.at(101, j).position);
         CHECK(glm::length(mid[j].position - between) < 0.05);  // CMU units: within 3 mm
     }
-    CHECK(up.validate().empty());
+    CHECK(up.validate().ok());
 }

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "cancel_support.h"
 #include "core/io/motion_file.h"
 #include "core/synth/synthesis.h"
 #include "support.h"
@@ -30,38 +31,6 @@ const Motion& walk_0705() {
     return walk;
 }
 
-struct CancelledRun {
-    bool finished_first = false;      // the run ended before the method stage was under way
-    bool cancelled = false;           // it returned cancelled_error()
-    double progress_at_cancel = 0.0;  // where it was when cancelled
-    double latency_ms = 0.0;          // from the cancel to synthesize() returning
-};
-
-// Starts `settings` on a worker thread, cancels it once its progress passes `cancel_at`
-// (inside the method stage) and measures how long the run takes to return after that.
-CancelledRun cancel_mid_run(const SynthesisSettings& settings, double cancel_at) {
-    RunControl control;
-    std::atomic<bool> done{false};
-    Clock::time_point returned;
-    bool cancelled = false;
-    std::thread worker([&] {
-        Result<SynthesisResult> result = synthesize({walk_0705()}, settings, &control);
-        returned = Clock::now();
-        cancelled = !result.ok() && is_cancelled(result.error());
-        done.store(true);
-    });
-    while (!done.load() && control.progress() < cancel_at) std::this_thread::sleep_for(std::chrono::microseconds(50));
-    CancelledRun run;
-    run.finished_first = done.load();
-    run.progress_at_cancel = control.progress();
-    const Clock::time_point cancel_time = Clock::now();
-    control.cancel();
-    worker.join();
-    run.cancelled = cancelled;
-    run.latency_ms = std::chrono::duration<double, std::milli>(returned - cancel_time).count();
-    return run;
-}
-
 // Long enough to cancel in the middle of the method stage. At kMaxSynthesisFrames the
 // latency is mostly giving back the output's memory (about 6 to 30 ms on a loaded 2-core
 // machine, against about 2 ms here), not the checks.
@@ -78,20 +47,17 @@ SynthesisSettings long_run(Method method) {
 }  // namespace
 
 TEST_CASE("a cancel in the middle of a long patch, tile or pca run returns within 20 ms", "[synth][run_control]") {
-    // The best of three: on a loaded machine one attempt can lose its core for longer than
-    // the run needs to see the cancel; all three are printed.
     for (Method method : {Method::Patch, Method::Tile, Method::Pca}) {
         INFO(method_name(method));
-        double best_ms = 1e9;
-        for (int attempt = 0; attempt < 3; ++attempt) {
-            const CancelledRun run = cancel_mid_run(long_run(method), 0.2);
-            REQUIRE_FALSE(run.finished_first);
-            CHECK(run.cancelled);
-            CHECK(run.progress_at_cancel < 0.9);  // inside the method stage, not after it
-            WARN(method_name(method) << ": cancelled at progress " << run.progress_at_cancel << ", returned "
-                                     << run.latency_ms << " ms after the cancel");
-            best_ms = std::min(best_ms, run.latency_ms);
-        }
+        const SynthesisSettings settings = long_run(method);
+        const auto run = [&](RunControl& control) { return synthesize({walk_0705()}, settings, &control); };
+        const double best_ms = best_cancel_latency_ms(run, 0.2, 3, [&](const CancelledRun& attempt) {
+            CHECK_FALSE(attempt.finished_first);
+            CHECK(attempt.cancelled);
+            CHECK(attempt.progress_at_cancel < 0.9);  // inside the method stage, not after it
+            WARN(method_name(method) << ": cancelled at progress " << attempt.progress_at_cancel << ", returned "
+                                     << attempt.latency_ms << " ms after the cancel");
+        });
         CHECK(best_ms < 20.0);
     }
 }
@@ -101,7 +67,9 @@ TEST_CASE("a cancel during the foot cleanup returns cancelled", "[synth][run_con
     settings.method = Method::Patch;
     settings.frames = kLongRunFrames;
     settings.cleanup = true;
-    const CancelledRun run = cancel_mid_run(settings, 0.96);  // the cleanup is the last 5 %
+    const CancelledRun run =
+        cancel_mid_run([&](RunControl& control) { return synthesize({walk_0705()}, settings, &control); },
+                       0.96);  // the cleanup: last 5 %
     REQUIRE_FALSE(run.finished_first);
     CHECK(run.cancelled);
     CHECK(run.progress_at_cancel >= 0.95);

@@ -101,7 +101,7 @@ std::vector<NamedJoint> bvh_hierarchy_names(const std::string& path) {
 
 TEST_CASE("walk skeleton has the CMU joint names and hierarchy", "[walk]") {
     const Skeleton s = walk_skeleton();
-    CHECK(s.validate().empty());
+    CHECK(s.validate().ok());
     CHECK(s.animated_joint_count() == 31);
     CHECK(s.joint_count() == 38);
     CHECK(s.channel_count() == 96);
@@ -139,7 +139,7 @@ TEST_CASE("walk: channels, frame count, continuity, progression", "[walk]") {
     const WalkParams params;  // 24 strides, 120 fps, seed 1
     const Motion m = generate_walk(params);
     const WalkPlan plan = plan_walk(params);
-    CHECK(m.validate().empty());
+    CHECK(m.validate().ok());
     CHECK(m.warnings.empty());
     CHECK(m.source_format == "generated");
     CHECK(m.unit.name == "cm");
@@ -407,7 +407,7 @@ TEST_CASE("walk: other parameters stay planted and reachable", "[walk]") {
         const WalkPlan plan = plan_walk(params);
         const PoseTrack track = forward_kinematics(m);
         INFO("stride " << length << " m in " << duration << " s");
-        REQUIRE(m.validate().empty());
+        REQUIRE(m.validate().ok());
         const int ankle = joint(m, "RightFoot");
         double worst = 0.0;
         for (size_t i = 0; i < plan.stride_start_s.size(); ++i) {

@@ -46,7 +46,7 @@ Result<std::shared_ptr<const Motion>> Editor::load_clip(const std::string& path)
     Result<Motion> motion = load_motion(path, options);
     if (!motion) return motion.error();
     if (motion->frame_count() == 0) return make_error(path, "expected at least one frame of motion, found none");
-    if (std::string problem = motion->validate(); !problem.empty()) return make_error(path, problem);
+    if (Status valid = motion->validate(); !valid) return make_error(path, valid.error().message);
     auto shared = std::make_shared<const Motion>(std::move(*motion));
     m_clips[path] = shared;
     return shared;

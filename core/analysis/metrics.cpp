@@ -336,8 +336,8 @@ MotionMetrics compute_metrics(const Motion& motion, const MetricsOptions& option
     m.frames = motion.frame_count();
     m.fps = motion.fps;
     m.duration_s = motion.duration();
-    if (const std::string problem = motion.validate(); !problem.empty()) {
-        m.notes.push_back("motion not measured: " + problem);
+    if (Status valid = motion.validate(); !valid) {
+        m.notes.push_back("motion not measured: " + valid.error().message);
         return m;
     }
     const PoseTrack poses = forward_kinematics(motion);
@@ -355,7 +355,7 @@ MotionMetrics compute_metrics(const Motion& motion, const MetricsOptions& option
 
     std::vector<const Motion*> inputs;
     for (const Motion* in : options.inputs)
-        if (in != nullptr && in->validate().empty()) inputs.push_back(in);
+        if (in != nullptr && in->validate().ok()) inputs.push_back(in);
     if (inputs.size() != options.inputs.size()) m.notes.push_back("some inputs were missing or invalid and left out");
 
     m.reference_p99_m_s3 = options.jerk_reference_p99 > 0.0 ? options.jerk_reference_p99 : pooled_reference_p99(inputs);

@@ -186,7 +186,7 @@ Result<Motion> parse_amc(std::string_view text, const std::string& file, const A
     const int channels = motion.skeleton.channel_count();
     motion.frames = Eigen::Map<const FrameImage>(values.data(), frame_count, channels);
     motion.unwrap_angles();
-    if (std::string problem = motion.validate(); !problem.empty()) return make_error(file, problem);
+    if (Status valid = motion.validate(); !valid) return make_error(file, valid.error().message);
     return motion;
 }
 

@@ -426,7 +426,7 @@ public:
         walk_from_root();
         warn_unreached();
         m_skeleton.assign_columns();
-        if (std::string problem = m_skeleton.validate(); !problem.empty()) return make_error(m_file, problem);
+        if (Status valid = m_skeleton.validate(); !valid) return make_error(m_file, valid.error().message);
         return std::move(m_skeleton);
     }
 

@@ -424,8 +424,8 @@ Result<Motion> build_motion(RawBvh& raw, const std::string& file) {
     motion.source_format = "bvh";
     motion.warnings = std::move(raw.warnings);
     motion.unwrap_angles();
-    if (std::string problem = motion.validate(); !problem.empty())
-        return make_error(file, "expected a consistent motion: " + problem);
+    if (Status valid = motion.validate(); !valid)
+        return make_error(file, "expected a consistent motion: " + valid.error().message);
     return motion;
 }
 
@@ -619,7 +619,7 @@ Result<Motion> load_bvh(const std::string& path) {
 }
 
 Status check_bvh_writable(const Motion& motion) {
-    if (std::string problem = motion.validate(); !problem.empty()) return engine_error(problem);
+    if (Status valid = motion.validate(); !valid) return valid;
     for (const Joint& joint : motion.skeleton.joints) {
         if (!is_identity(joint.axis))
             return engine_error("joint '" + joint.name +

@@ -626,8 +626,8 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
 
     Motion motion = build_motion(model, layout, rest_locals, frames, options.fps);
     motion.warnings = std::move(warnings);
-    if (std::string problem = motion.validate(); !problem.empty())
-        return make_error(path, "expected a well-formed skeleton: " + problem);
+    if (Status valid = motion.validate(); !valid)
+        return make_error(path, "expected a well-formed skeleton: " + valid.error().message);
     return motion;
 }
 

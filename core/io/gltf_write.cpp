@@ -305,8 +305,8 @@ Status save_gltf(const Motion& motion, const std::string& path) {
     const std::string ext = lower_extension(path);
     if (ext != ".gltf" && ext != ".glb") return make_error(path, "expected a file name ending in .gltf or .glb");
     if (motion.skeleton.joint_count() == 0) return make_error(path, "expected a motion with at least one joint");
-    if (std::string problem = motion.validate(); !problem.empty())
-        return make_error(path, "cannot export an invalid motion: " + problem);
+    if (Status valid = motion.validate(); !valid)
+        return make_error(path, "cannot export an invalid motion: " + valid.error().message);
     if (!(motion.fps > 0.0) || !(motion.unit.metres_per_unit > 0.0))
         return make_error(path, "expected a positive fps and length unit");
 

@@ -371,8 +371,8 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     if (!(motion.fps > 0.0) || !std::isfinite(motion.fps)) return make_error("", "expected a positive frame rate");
     if (!(motion.unit.metres_per_unit > 0.0) || !std::isfinite(motion.unit.metres_per_unit))
         return make_error("", "expected a positive length unit");
-    if (const std::string problem = motion.validate(); !problem.empty())
-        return make_error("", "expected a valid motion: " + problem);
+    if (Status valid = motion.validate(); !valid)
+        return make_error("", "expected a valid motion: " + valid.error().message);
     Result<Feet> feet = find_feet(motion.skeleton, params.feet);
     if (!feet) return feet.error();
     for (const auto& [foot, side] : {std::pair{feet->left, "left"}, std::pair{feet->right, "right"}})

@@ -42,31 +42,28 @@ Status check_clips(const std::vector<Motion>& clips) {
     return check_same_skeleton(pointers);
 }
 
-// The settings of each per-sample method (max_run and pixel's threads left at their defaults).
-PixelParams pixel_params(const SynthesisSettings& s) {
-    PixelParams p;
+// The settings the two per-sample methods share (max_run and pixel's threads left at their
+// defaults).
+template <class Params>
+Params per_sample_params(const SynthesisSettings& s) {
+    Params p;
     p.frames = s.frames;
     p.neighborhood = s.neighborhood;
     p.weighting = s.weighting;
     p.top_k = s.top_k;
     p.physical_radius = s.physical_radius;
     p.epsilon = s.epsilon;
-    p.brute_force = s.brute_force;
     p.seed = s.seed;
     return p;
 }
 
-JointParams joint_params(const SynthesisSettings& s) {
-    JointParams p;
-    p.frames = s.frames;
-    p.neighborhood = s.neighborhood;
-    p.weighting = s.weighting;
-    p.top_k = s.top_k;
-    p.physical_radius = s.physical_radius;
-    p.epsilon = s.epsilon;
-    p.seed = s.seed;
+PixelParams pixel_params(const SynthesisSettings& s) {
+    PixelParams p = per_sample_params<PixelParams>(s);
+    p.brute_force = s.brute_force;
     return p;
 }
+
+JointParams joint_params(const SynthesisSettings& s) { return per_sample_params<JointParams>(s); }
 
 // Strides only for the methods built on them.
 Result<std::vector<std::vector<Stride>>> strides_for(const std::vector<Motion>& clips,

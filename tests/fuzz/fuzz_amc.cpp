@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::expect(!motion.error().message.empty(), "an error without a message");
         return 0;
     }
-    fuzz::expect(motion->validate().empty(), "parse_amc accepted an invalid motion");
+    fuzz::expect(motion->validate().ok(), "parse_amc accepted an invalid motion");
     fuzz::expect(motion->frame_count() >= 1, "parse_amc accepted a motion without frames");
     fuzz::expect(motion->frames.allFinite(), "parse_amc gave non-finite values");
     return 0;

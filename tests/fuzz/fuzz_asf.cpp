@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::expect(!asf.error().message.empty(), "an error without a message");
         return 0;
     }
-    fuzz::expect(asf->skeleton.validate().empty(), "parse_asf accepted an invalid skeleton");
+    fuzz::expect(asf->skeleton.validate().ok(), "parse_asf accepted an invalid skeleton");
     fuzz::expect(asf->skeleton.joint_count() >= 1, "parse_asf gave a skeleton without a root");
     return 0;
 }

@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::expect(!motion.error().message.empty(), "an error without a message");
         return 0;
     }
-    fuzz::expect(motion->validate().empty(), "parse_bvh accepted an invalid motion");
+    fuzz::expect(motion->validate().ok(), "parse_bvh accepted an invalid motion");
     fuzz::expect(motion->frames.cols() == motion->skeleton.channel_count(), "frame image width != channel count");
     if (!check_bvh_writable(*motion).ok()) return 0;
     Result<Motion> back = parse_bvh(write_bvh(*motion), "fuzz-written.bvh");

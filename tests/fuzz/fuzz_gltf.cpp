@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::expect(!motion.error().message.empty(), "an error without a message");
         return 0;
     }
-    fuzz::expect(motion->validate().empty(), "parse_gltf accepted an invalid motion");
+    fuzz::expect(motion->validate().ok(), "parse_gltf accepted an invalid motion");
     fuzz::expect(motion->frame_count() >= 1, "parse_gltf gave a motion without frames");
     return 0;
 }

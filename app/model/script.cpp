@@ -1,11 +1,11 @@
 #include "app/model/script.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <functional>
-#include <map>
 
 #include "core/io/motion_file.h"
 #include "core/io/text_scanner.h"
+#include "core/synth/settings.h"
 
 namespace motex::app {
 
@@ -40,12 +40,15 @@ bool parse_frame_list(const std::string& text, std::vector<int>& out) {
     return true;
 }
 
-struct Context {
+}  // namespace
+
+struct ScriptContext {
     const std::string& file;
     const ScriptLine& line;
     Editor& editor;
     ScriptHost& host;
     std::string& log;
+    const ScriptCommand& command;
 
     const std::string& arg(size_t i) const { return line.words[i + 1]; }
     Error fail(const std::string& message) const { return line_error(file, line, message); }
@@ -57,49 +60,45 @@ struct Context {
     }
 };
 
-struct CommandSpec {
-    size_t min_args, max_args;
-    const char* usage;
-    std::function<Status(const Context&)> run;
-};
+namespace {
 
-Status run_add_mark(const Context& c) {
+Status run_add_mark(const ScriptContext& c) {
     int frame = 0;
     if (Status ok = c.frame_arg(0, "FRAME", frame); !ok) return ok;
     return c.wrap(c.editor.add_mark(frame));
 }
 
-Status run_remove_mark(const Context& c) {
+Status run_remove_mark(const ScriptContext& c) {
     int frame = 0;
     if (Status ok = c.frame_arg(0, "FRAME", frame); !ok) return ok;
     return c.wrap(c.editor.remove_mark(frame));
 }
 
-Status run_move_mark(const Context& c) {
+Status run_move_mark(const ScriptContext& c) {
     int from = 0, to = 0;
     if (Status ok = c.frame_arg(0, "FROM", from); !ok) return ok;
     if (Status ok = c.frame_arg(1, "TO", to); !ok) return ok;
     return c.wrap(c.editor.move_mark(from, to));
 }
 
-Status run_trim(const Context& c) {
+Status run_trim(const ScriptContext& c) {
     int first = 0, last = 0;
     if (Status ok = c.frame_arg(0, "FIRST", first); !ok) return ok;
     if (Status ok = c.frame_arg(1, "LAST", last); !ok) return ok;
     return c.wrap(c.editor.set_trim(first, last));
 }
 
-Status run_in_place(const Context& c) {
+Status run_in_place(const ScriptContext& c) {
     if (c.arg(0) != "on" && c.arg(0) != "off") return c.fail("expected on or off, got " + quote_token(c.arg(0)));
     return c.wrap(c.editor.set_in_place(c.arg(0) == "on"));
 }
 
-Status run_set_view(const Context& c) {
+Status run_set_view(const ScriptContext& c) {
     if (c.arg(1) != "on" && c.arg(1) != "off") return c.fail("expected on or off, got " + quote_token(c.arg(1)));
     return c.wrap(c.host.set_view(c.arg(0), c.arg(1) == "on"));
 }
 
-Status run_export(const Context& c) {
+Status run_export(const ScriptContext& c) {
     Result<Motion> motion = c.editor.edited_motion();
     if (!motion) return c.fail(describe(motion.error()));
     if (Status saved = save_motion(*motion, c.arg(0)); !saved) return c.fail(describe(saved.error()));
@@ -107,7 +106,7 @@ Status run_export(const Context& c) {
     return Ok{};
 }
 
-Status run_synthesize(const Context& c) {
+Status run_synthesize(const ScriptContext& c) {
     Result<int> frames = c.host.synthesize();
     if (!frames) return c.fail(describe(frames.error()));
     c.log += "synthesized " + std::to_string(*frames) + " frames (" +
@@ -115,13 +114,13 @@ Status run_synthesize(const Context& c) {
     return Ok{};
 }
 
-Status run_export_synthesis(const Context& c) {
+Status run_export_synthesis(const ScriptContext& c) {
     if (Status saved = c.host.export_synthesis(c.arg(0)); !saved) return c.fail(describe(saved.error()));
     c.log += "exported " + c.arg(0) + "\n";
     return Ok{};
 }
 
-Status run_export_as(const Context& c) {
+Status run_export_as(const ScriptContext& c) {
     ExportRequest request;
     if (!parse_export_source(c.arg(0), request.source))
         return c.fail("expected original or synthesized, got " + quote_token(c.arg(0)));
@@ -133,18 +132,32 @@ Status run_export_as(const Context& c) {
 }
 
 // The UI's opens do not stop the script on failure: the dialog shows it and assert-error checks it.
-void log_ui_open(const Context& c, const std::string& path, const Status& opened) {
+void log_ui_open(const ScriptContext& c, const std::string& path, const Status& opened) {
     c.log += (opened ? "opened " : "could not open ") + path + (opened ? "" : ": " + describe(opened.error())) + "\n";
 }
 
-Status run_open(const Context& c, bool project) {
-    Status opened = project ? c.editor.open_project(c.arg(0)) : c.editor.open_clip(c.arg(0));
+Status run_open(const ScriptContext& c, Status opened) {
     if (!opened) return c.wrap(opened);
     c.host.opened(c.arg(0));
     return Ok{};
 }
 
-Status run_open_recent(const Context& c) {
+Status run_open_clip(const ScriptContext& c) { return run_open(c, c.editor.open_clip(c.arg(0))); }
+
+Status run_open_project(const ScriptContext& c) { return run_open(c, c.editor.open_project(c.arg(0))); }
+
+Status run_save_project(const ScriptContext& c) {
+    if (Status saved = c.wrap(c.editor.save_project(c.arg(0))); !saved) return saved;
+    c.log += "saved " + c.arg(0) + "\n";
+    return Ok{};
+}
+
+Status run_browse_open(const ScriptContext& c) {
+    log_ui_open(c, c.arg(0), c.host.open_as_user(c.arg(0)));
+    return Ok{};
+}
+
+Status run_open_recent(const ScriptContext& c) {
     int n = 0;
     if (Status ok = c.frame_arg(0, "N", n); !ok) return ok;
     const std::vector<std::string> recent = c.host.recent_files();
@@ -154,7 +167,7 @@ Status run_open_recent(const Context& c) {
     return Ok{};
 }
 
-Status run_drop(const Context& c) {
+Status run_drop(const ScriptContext& c) {
     const std::vector<std::string> paths(c.line.words.begin() + 1, c.line.words.end());
     Result<std::string> dropped = c.host.drop_files(paths);
     if (!dropped) return c.fail(describe(dropped.error()));
@@ -162,7 +175,7 @@ Status run_drop(const Context& c) {
     return Ok{};
 }
 
-Status run_assert_error(const Context& c) {
+Status run_assert_error(const ScriptContext& c) {
     const std::string shown = c.host.error_shown();
     if (c.arg(0) == "none") {
         if (!shown.empty()) return c.fail("expected no error dialog, found one saying: " + shown);
@@ -175,14 +188,14 @@ Status run_assert_error(const Context& c) {
     return Ok{};
 }
 
-Status run_assert_clip(const Context& c) {
+Status run_assert_clip(const ScriptContext& c) {
     const ClipState* clip = c.editor.state().current_clip();
     const std::string actual = clip ? std::filesystem::path(clip->path).filename().string() : "none";
     if (actual != c.arg(0)) return c.fail("expected the clip " + c.arg(0) + ", got " + actual);
     return Ok{};
 }
 
-Status run_assert_frames(const Context& c) {
+Status run_assert_frames(const ScriptContext& c) {
     int expected = 0;
     if (Status ok = c.frame_arg(0, "N", expected); !ok) return ok;
     if (c.editor.current_frame_count() != expected)
@@ -190,7 +203,7 @@ Status run_assert_frames(const Context& c) {
     return Ok{};
 }
 
-Status check_frame_in_clip(const Context& c, int frame) {
+Status check_frame_in_clip(const ScriptContext& c, int frame) {
     const int frames = c.editor.current_frame_count();
     if (frames == 0) return c.fail("expected an open clip (open PATH)");
     if (frame < 0 || frame >= frames)
@@ -198,14 +211,14 @@ Status check_frame_in_clip(const Context& c, int frame) {
     return Ok{};
 }
 
-Status run_frame(const Context& c) {
+Status run_frame(const ScriptContext& c) {
     int frame = 0;
     if (Status ok = c.frame_arg(0, "N", frame); !ok) return ok;
     if (Status ok = check_frame_in_clip(c, frame); !ok) return ok;
     return c.wrap(c.host.show_frame(frame));
 }
 
-Status run_screenshot(const Context& c) {
+Status run_screenshot(const ScriptContext& c) {
     std::optional<int> frame;
     if (c.line.words.size() == 4) {
         if (c.arg(1) != "--frame") return c.fail("expected --frame N after the PATH, got " + quote_token(c.arg(1)));
@@ -214,14 +227,14 @@ Status run_screenshot(const Context& c) {
         if (Status ok = check_frame_in_clip(c, n); !ok) return ok;
         frame = n;
     } else if (c.line.words.size() != 2) {
-        return c.fail("expected screenshot PATH [--frame N]");
+        return c.fail("expected " + c.command.usage());
     }
     if (Status shot = c.host.screenshot(c.arg(0), frame); !shot) return c.fail(describe(shot.error()));
     c.log += "wrote " + c.arg(0) + "\n";
     return Ok{};
 }
 
-Status run_assert_marks(const Context& c) {
+Status run_assert_marks(const ScriptContext& c) {
     std::vector<int> expected;
     if (!parse_frame_list(c.arg(0), expected))
         return c.fail("expected marks as F1,F2,... or none, got " + quote_token(c.arg(0)));
@@ -231,67 +244,103 @@ Status run_assert_marks(const Context& c) {
     return Ok{};
 }
 
-const std::map<std::string, CommandSpec>& command_table() {
-    static const std::map<std::string, CommandSpec> table = {
-        {"open", {1, 1, "open PATH", [](const Context& c) { return run_open(c, false); }}},
-        {"open-project", {1, 1, "open-project PATH", [](const Context& c) { return run_open(c, true); }}},
-        {"browse-open",
-         {1, 1, "browse-open PATH",
-          [](const Context& c) {
-              log_ui_open(c, c.arg(0), c.host.open_as_user(c.arg(0)));
-              return Status(Ok{});
-          }}},
-        {"open-recent", {1, 1, "open-recent N", run_open_recent}},
-        {"drop", {1, 64, "drop PATH...", run_drop}},
-        {"export-as", {2, 2, "export-as original|synthesized PATH", run_export_as}},
-        {"assert-error", {1, 1, "assert-error TEXT|none", run_assert_error}},
-        {"assert-clip", {1, 1, "assert-clip NAME|none", run_assert_clip}},
-        {"assert-frames", {1, 1, "assert-frames N", run_assert_frames}},
-        {"save-project",
-         {1, 1, "save-project PATH",
-          [](const Context& c) {
-              if (Status saved = c.wrap(c.editor.save_project(c.arg(0))); !saved) return saved;
-              c.log += "saved " + c.arg(0) + "\n";
-              return Status(Ok{});
-          }}},
-        {"export", {1, 1, "export PATH", run_export}},
-        {"add-mark", {1, 1, "add-mark FRAME", run_add_mark}},
-        {"remove-mark", {1, 1, "remove-mark FRAME", run_remove_mark}},
-        {"move-mark", {2, 2, "move-mark FROM TO", run_move_mark}},
-        {"detect-marks", {0, 0, "detect-marks", [](const Context& c) { return c.wrap(c.editor.detect_marks()); }}},
-        {"trim", {2, 2, "trim FIRST LAST", run_trim}},
-        {"in-place", {1, 1, "in-place on|off", run_in_place}},
-        {"set-view", {2, 2, "set-view trails|contacts|stride-marks on|off", run_set_view}},
-        {"set", {2, 2, "set PARAM VALUE", [](const Context& c) { return c.wrap(c.editor.set_parameter(c.arg(0), c.arg(1))); }}},
-        {"undo",
-         {0, 0, "undo", [](const Context& c) { return c.editor.undo() ? Status(Ok{}) : Status(c.fail("expected something to undo")); }}},
-        {"redo",
-         {0, 0, "redo", [](const Context& c) { return c.editor.redo() ? Status(Ok{}) : Status(c.fail("expected something to redo")); }}},
-        {"frame", {1, 1, "frame N", run_frame}},
-        {"synthesize", {0, 0, "synthesize", run_synthesize}},
-        {"export-synthesis", {1, 1, "export-synthesis PATH", run_export_synthesis}},
-        {"screenshot", {1, 3, "screenshot PATH [--frame N]", run_screenshot}},
-        {"assert-marks", {1, 1, "assert-marks F1,F2,...", run_assert_marks}},
-        {"assert-clean",
-         {0, 0, "assert-clean",
-          [](const Context& c) { return c.editor.is_clean() ? Status(Ok{}) : Status(c.fail("expected no unsaved edits, found some")); }}},
-        {"assert-dirty",
-         {0, 0, "assert-dirty",
-          [](const Context& c) { return !c.editor.is_clean() ? Status(Ok{}) : Status(c.fail("expected unsaved edits, found none")); }}},
-        {"crash",
-         {0, 0, "crash",
-          [](const Context& c) {
-              c.host.crash();
-              return Status(Ok{});
-          }}},
-    };
-    return table;
+Status run_detect_marks(const ScriptContext& c) { return c.wrap(c.editor.detect_marks()); }
+
+Status run_set(const ScriptContext& c) { return c.wrap(c.editor.set_parameter(c.arg(0), c.arg(1))); }
+
+Status run_undo(const ScriptContext& c) {
+    return c.editor.undo() ? Status(Ok{}) : Status(c.fail("expected something to undo"));
 }
 
-std::string known_commands() {
+Status run_redo(const ScriptContext& c) {
+    return c.editor.redo() ? Status(Ok{}) : Status(c.fail("expected something to redo"));
+}
+
+Status run_assert_clean(const ScriptContext& c) {
+    return c.editor.is_clean() ? Status(Ok{}) : Status(c.fail("expected no unsaved edits, found some"));
+}
+
+Status run_assert_dirty(const ScriptContext& c) {
+    return !c.editor.is_clean() ? Status(Ok{}) : Status(c.fail("expected unsaved edits, found none"));
+}
+
+Status run_crash(const ScriptContext& c) {
+    c.host.crash();
+    return Ok{};
+}
+
+// `drop` takes at most this many paths (a window takes any number; this bounds a bad line).
+constexpr size_t kMaxDropPaths = 64;
+
+// "method, frames, ... or cleanup": the names `set` takes, from core's parameter table.
+std::string parameter_names() {
+    const std::vector<Parameter>& parameters = synthesis_parameters();
     std::string out;
-    for (const auto& [name, spec] : command_table()) out += (out.empty() ? "" : ", ") + name;
+    for (size_t i = 0; i < parameters.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == parameters.size() ? " or " : ", ") + std::string(parameters[i].name);
     return out;
+}
+
+std::vector<ScriptCommand> make_script_commands() {
+    const std::string ui_open_failure = "; a failure shows the error dialog, the document stays and the script goes on";
+    return {
+        // files
+        {"open", "PATH", "opens a motion (BVH, ASF/AMC, glTF) as the current clip", 1, 1, run_open_clip},
+        {"open-project", "PATH", "opens a project (.json) and every clip in it", 1, 1, run_open_project},
+        {"save-project", "PATH", "saves the project; it becomes the clean state", 1, 1, run_save_project},
+        {"export", "PATH", "writes the current clip as edited (.bvh, .gltf, .glb)", 1, 1, run_export},
+        {"export-as", "original|synthesized PATH", "File > Export...: the clip as edited or the synthesized walk", 2, 2,
+         run_export_as},
+        {"browse-open", "PATH", "File > Open... with PATH chosen" + ui_open_failure, 1, 1, run_browse_open},
+        {"open-recent", "N", "File > Recent files, 1 = the most recent" + ui_open_failure, 1, 1, run_open_recent},
+        {"drop", "PATH...", "drags and drops the files on the window" + ui_open_failure, 1, kMaxDropPaths, run_drop},
+        // edits (undoable)
+        {"add-mark", "FRAME", "adds a stride mark (frames of the untrimmed clip)", 1, 1, run_add_mark},
+        {"remove-mark", "FRAME", "removes a stride mark", 1, 1, run_remove_mark},
+        {"move-mark", "FROM TO", "moves the stride mark at FROM to TO", 2, 2, run_move_mark},
+        {"detect-marks", "", "replaces the marks by the detected right-foot touchdowns", 0, 0, run_detect_marks},
+        {"trim", "FIRST LAST", "keeps frames FIRST to LAST (inclusive)", 2, 2, run_trim},
+        {"in-place", "on|off", "removes the root's horizontal travel (on) or keeps it (off)", 1, 1, run_in_place},
+        {"set", "PARAM VALUE",
+         "sets a synthesis parameter: " + parameter_names() + " (values as motex-cli synth --help states them)", 2, 2,
+         run_set},
+        {"undo", "", "undoes the last edit", 0, 0, run_undo},
+        {"redo", "", "redoes the last undone edit", 0, 0, run_redo},
+        // the window
+        {"frame", "N", "shows frame N", 1, 1, run_frame},
+        {"screenshot", "PATH [--frame N]", "writes the window to a PNG, showing frame N when given", 1, 3,
+         run_screenshot},
+        {"set-view", "trails|contacts|stride-marks on|off",
+         "shows or hides a viewport overlay (a view setting, no undo)", 2, 2, run_set_view},
+        {"synthesize", "", "synthesizes from the current clip and settings and waits for the result", 0, 0,
+         run_synthesize},
+        {"export-synthesis", "PATH", "writes the last synthesized walk (.bvh, .gltf, .glb)", 1, 1,
+         run_export_synthesis},
+        // checks
+        {"assert-error", "TEXT|none", "checks the error dialog says TEXT, then closes it with OK; or that none is up",
+         1, 1, run_assert_error},
+        {"assert-clip", "NAME|none", "checks the current clip's file name, or that there is no clip", 1, 1,
+         run_assert_clip},
+        {"assert-frames", "N", "checks the current clip's frame count", 1, 1, run_assert_frames},
+        {"assert-marks", "F1,F2,...", "checks the current clip's marks (none: no marks)", 1, 1, run_assert_marks},
+        {"assert-clean", "", "checks there are no unsaved edits", 0, 0, run_assert_clean},
+        {"assert-dirty", "", "checks there are unsaved edits", 0, 0, run_assert_dirty},
+        {"crash", "", "testing: kills the process on the spot, without clean-up (the autosave stays)", 0, 0, run_crash},
+    };
+}
+
+// Breaks `text` into lines of at most `width` characters at spaces (a longer word keeps its line).
+std::vector<std::string> wrap_words(const std::string& text, size_t width) {
+    std::vector<std::string> lines(1);
+    size_t start = 0;
+    while (start < text.size()) {
+        const size_t end = std::min(text.find(' ', start), text.size());
+        const std::string word = text.substr(start, end - start);
+        if (!lines.back().empty() && lines.back().size() + 1 + word.size() > width) lines.emplace_back();
+        lines.back() += (lines.back().empty() ? "" : " ") + word;
+        start = end + 1;
+    }
+    return lines;
 }
 
 }  // namespace
@@ -334,19 +383,57 @@ Result<std::vector<ScriptLine>> parse_script(std::string_view text, const std::s
     return lines;
 }
 
+const std::vector<ScriptCommand>& script_commands() {
+    static const std::vector<ScriptCommand> commands = make_script_commands();
+    return commands;
+}
+
+const ScriptCommand* find_script_command(std::string_view name) {
+    for (const ScriptCommand& command : script_commands())
+        if (command.name == name) return &command;
+    return nullptr;
+}
+
+std::string script_command_names() {
+    std::vector<std::string> names;
+    for (const ScriptCommand& command : script_commands()) names.push_back(command.name);
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+    return out;
+}
+
+std::string script_help_text() {
+    // A usage wider than the column puts its help on the next line; help wraps at 100 columns.
+    constexpr size_t kUsageColumn = 28, kHelpWidth = 100 - kUsageColumn - 4;
+    const std::string indent(kUsageColumn + 4, ' ');
+    std::string out;
+    for (const ScriptCommand& command : script_commands()) {
+        const std::string usage = command.usage();
+        out += "  " + usage;
+        if (usage.size() > kUsageColumn)
+            out += "\n" + indent;
+        else
+            out += std::string(kUsageColumn + 2 - usage.size(), ' ');
+        const std::vector<std::string> help = wrap_words(command.help, kHelpWidth);
+        for (size_t i = 0; i < help.size(); ++i) out += (i == 0 ? "" : indent) + help[i] + "\n";
+    }
+    return out;
+}
+
 Status run_script(const std::vector<ScriptLine>& lines, const std::string& file, Editor& editor, ScriptHost& host,
                   std::string& log) {
     for (const ScriptLine& line : lines) {
-        const auto it = command_table().find(line.words.front());
-        if (it == command_table().end())
-            return make_error(file, "expected a command (" + known_commands() + "), got " + quote_token(line.words.front()),
-                              line.line);
-        const CommandSpec& spec = it->second;
+        const ScriptCommand* command = find_script_command(line.words.front());
+        if (command == nullptr)
+            return make_error(
+                file, "expected a command (" + script_command_names() + "), got " + quote_token(line.words.front()),
+                line.line);
         const size_t args = line.words.size() - 1;
-        if (args < spec.min_args || args > spec.max_args)
-            return line_error(file, line, "expected " + std::string(spec.usage));
-        const Context context{file, line, editor, host, log};
-        if (Status ok = spec.run(context); !ok) return ok;
+        if (args < command->min_args || args > command->max_args)
+            return line_error(file, line, "expected " + command->usage());
+        const ScriptContext context{file, line, editor, host, log, *command};
+        if (Status ok = command->run(context); !ok) return ok;
         host.after_line(line);
     }
     return Ok{};

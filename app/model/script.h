@@ -1,19 +1,8 @@
 #pragma once
 // `motex --script FILE`: lines of UI commands run through the same Editor the panels use.
-//   open PATH | open-project PATH | save-project PATH | export PATH      (.bvh .gltf .glb)
-//   add-mark F | remove-mark F | move-mark FROM TO | detect-marks | trim FIRST LAST
-//   in-place on|off | set PARAM VALUE | undo | redo
-//   frame N | screenshot PATH [--frame N]
-//   set-view trails|contacts|stride-marks on|off   (the viewport's overlays; a view setting, no undo)
-//   synthesize | export-synthesis PATH  (the current clip and settings; waits for the result)
-//   export-as original|synthesized PATH  (File > Export...: the clip as edited or the synthesized walk)
-//   browse-open PATH | open-recent N | drop PATH...   (opened as the UI does: File > Open...,
-//                                 File > Recent files (1 = most recent), drag and drop; a failure
-//                                 shows the error dialog, leaves the document and does not stop the script)
-//   assert-error TEXT|none        (the error dialog says TEXT, then is closed with OK; or no dialog)
-//   assert-clip NAME|none | assert-frames N   (the current clip's file name; its frame count)
-//   assert-marks F1,F2,... (or "none") | assert-clean | assert-dirty
-//   crash                         (testing: the process is killed on the spot, no clean-up)
+// The commands are one table, script_commands(): the dispatcher, the usage errors, the
+// unknown-command error's list and `motex --help` all come from it, so a new command is one
+// entry there (script.cpp).
 // One command per line; blank lines and lines starting with # are skipped; a word with spaces
 // goes in double quotes. Relative paths are relative to the working folder.
 #include <optional>
@@ -77,6 +66,28 @@ public:
 private:
     static Error no_app(const std::string& path) { return make_error(path, "expected the app to do this (no window here)"); }
 };
+
+// A line being run: the editor, the host and the log it writes to (defined in script.cpp).
+struct ScriptContext;
+
+struct ScriptCommand {
+    std::string name;       // "move-mark"
+    std::string arguments;  // "FROM TO" ("" when none): the usage error says "expected move-mark FROM TO"
+    std::string help;       // one line, what it does
+    size_t min_args = 0, max_args = 0;
+    Status (*run)(const ScriptContext&) = nullptr;  // called with the argument count already checked
+
+    std::string usage() const { return arguments.empty() ? name : name + " " + arguments; }
+};
+
+// Every command, in the order the help lists them (by subject: files, edits, view, checks).
+const std::vector<ScriptCommand>& script_commands();
+// The command called `name`; null when there is none.
+const ScriptCommand* find_script_command(std::string_view name);
+// Every command's name in alphabetical order, comma-separated: the unknown-command error's list.
+std::string script_command_names();
+// One line per command, "  move-mark FROM TO    moves the mark at FROM to TO", for `motex --help`.
+std::string script_help_text();
 
 // Runs every line in order and stops at the first failure, an Error naming the script file
 // and line ("walk.script:4: error: add-mark: expected a frame between 0 and 342, got 400").

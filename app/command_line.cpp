@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "app/model/script.h"
+
 namespace motex::app {
 
 namespace {
@@ -56,6 +58,11 @@ std::string usage_text() {
            "frames run over budget; screenshots at full scale).\n"
            "--play-for S plays the clip in the window for S seconds, prints its frame times and\n"
            "exits without saving settings.\n";
+}
+
+std::string help_text() {
+    return usage_text() + "\n--script SCRIPT runs one command a line (# comments; a word with spaces in double quotes):\n" +
+           script_help_text() + "An error names the script's file and line, and the exit code is 1.\n";
 }
 
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments) {

@@ -53,7 +53,10 @@ struct AppOptions {
 // Parses argv[1..]. Errors say which flag or value was wrong ("expected WxH after --size ...").
 Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments);
 
+// The modes and flags (printed after a command-line error too).
 std::string usage_text();
+// What --help prints: usage_text(), then the script's commands (app/model/script.h's table).
+std::string help_text();
 
 // FILE if given, else assets/walk.bvh under MOTEX_ASSET_DIR (not for --script: it starts empty).
 std::string motion_path(const AppOptions& options);

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (options->help) {
-        std::fputs(motex::app::usage_text().c_str(), stdout);
+        std::fputs(motex::app::help_text().c_str(), stdout);
         return 0;
     }
     if (options->script) return motex::app::run_script_mode(*options);

@@ -282,3 +282,23 @@ TEST_CASE("bad scripts and bad project files exit 1 naming the file and line", "
         CHECK(r.err.find("no-such.script") != std::string::npos);
     }
 }
+
+TEST_CASE("motex --help lists the script's commands, and an unknown one's error names them all",
+          "[app][script][help]") {
+    const CommandResult help = run_app("--help");
+    INFO(help.out << help.err);
+    CHECK(help.exit_code == 0);
+    CHECK(help.out.find("motex --script SCRIPT") != std::string::npos);
+    for (const char* line :
+         {"\n  move-mark FROM TO  ", "\n  screenshot PATH [--frame N]  ", "\n  set PARAM VALUE  ",
+          "\n  assert-marks F1,F2,...  ", "\n  detect-marks  ", "\n  set-view trails|contacts|stride-marks on|off\n"})
+        CHECK(help.out.find(line) != std::string::npos);
+    CHECK(help.out.find("pca_coefficients") != std::string::npos);  // set's parameters, from core's table
+
+    const std::string dir = scratch_dir("app-script-help");
+    const CommandResult r = run_script(dir, "jump.script", "\njump 4\n");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("jump.script:2: error: expected a command (add-mark, assert-clean, assert-clip, assert-dirty, ") !=
+          std::string::npos);
+    CHECK(r.err.find(", set, set-view, synthesize, trim, undo), got 'jump'") != std::string::npos);
+}

@@ -44,13 +44,16 @@ Error flag_error(const std::string& message) { return make_error("motex", messag
 
 std::string usage_text() {
     return "usage: motex [--skeletons K] [FILE]\n"
-           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--render-scale S] [--panel NAME] [--export-plot PLOT.png] [FILE]\n"
+           "       motex --screenshot OUT.png [--frame N] [--size WxH] [--msaa N] [--render-scale S] [--panel NAME] "
+           "[--export-plot PLOT.png] [FILE]\n"
            "       motex --benchmark N [--size WxH] [--msaa N] [--render-scale S] [--skeletons K] [FILE]\n"
            "       motex --script SCRIPT [--recover] [--autosave-interval S] [--size WxH] [FILE]\n"
            "       motex --play-for S [--size WxH] [--msaa N] [--render-scale S] [--skeletons K] [FILE]\n"
            "FILE is a BVH, ASF/AMC or glTF motion, or a project (.json); without it motex opens\n"
            "assets/walk.bvh. --recover takes over the autosave of a session that did not exit cleanly.\n"
-           "--panel NAME (headless modes) draws one panel alone: " + panel_names_text() + ".\n"
+           "--panel NAME (headless modes) draws one panel alone: " +
+           panel_names_text() +
+           ".\n"
            "--plots (headless modes) also draws the docked plots window.\n"
            "--skeletons K draws the clip K times side by side (1 to 64), to load and time frames.\n"
            "--msaa N sets the 3D view's MSAA samples (1 to 8, default 4); --render-scale S (0.25 to 1)\n"
@@ -61,7 +64,8 @@ std::string usage_text() {
 }
 
 std::string help_text() {
-    return usage_text() + "\n--script SCRIPT runs one command a line (# comments; a word with spaces in double quotes):\n" +
+    return usage_text() +
+           "\n--script SCRIPT runs one command a line (# comments; a word with spaces in double quotes):\n" +
            script_help_text() + "An error names the script's file and line, and the exit code is 1.\n";
 }
 
@@ -106,7 +110,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
                 return flag_error("expected a panel name (" + panel_names_text() + ") after --panel");
             ++i;
         } else if (arg == "--skeletons") {
-            if (!has_value || !parse_int(arguments[i + 1], options.skeletons) || options.skeletons < 1 || options.skeletons > 64)
+            if (!has_value || !parse_int(arguments[i + 1], options.skeletons) || options.skeletons < 1 ||
+                options.skeletons > 64)
                 return flag_error("expected a skeleton count (1 to 64) after --skeletons");
             ++i;
         } else if (arg == "--plots") {
@@ -128,7 +133,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
             ++i;
         } else if (arg.size() > 1 && arg[0] == '-') {
             return flag_error(
-                "expected one of --screenshot, --frame, --size, --msaa, --render-scale, --benchmark, --skeletons, --script, --panel, --plots, --export-plot, "
+                "expected one of --screenshot, --frame, --size, --msaa, --render-scale, --benchmark, --skeletons, "
+                "--script, --panel, --plots, --export-plot, "
                 "--recover, "
                 "--autosave-interval, --play-for, --help; got " +
                 arg);
@@ -141,7 +147,8 @@ Result<AppOptions> parse_command_line(const std::vector<std::string>& arguments)
     if (int(options.screenshot.has_value()) + int(options.benchmark_frames > 0) + int(options.script.has_value()) > 1)
         return flag_error("expected one of --screenshot, --benchmark and --script, not several");
     if (options.play_for && (options.headless() || options.script))
-        return flag_error("expected --play-for without --screenshot, --benchmark and --script (it measures the window)");
+        return flag_error(
+            "expected --play-for without --screenshot, --benchmark and --script (it measures the window)");
     if (options.export_plot && (!options.panel || !options.screenshot))
         return flag_error("expected --export-plot with --screenshot and --panel");
     return options;

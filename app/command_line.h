@@ -35,17 +35,17 @@ struct AppOptions {
     int frame = 0;                          // frame shown by --screenshot (and the first of --benchmark)
     int width = 1280;                       // --size, pixels; the window size when interactive
     int height = 720;
-    bool size_given = false;                // --size was given (else the window opens at its remembered size)
-    int msaa_samples = 4;                   // --msaa, samples of the 3D view's framebuffer
-    std::optional<float> render_scale;      // --render-scale: the 3D view's fixed scale (0.25 to 1)
-    std::optional<std::string> script;      // script of UI commands: headless, then exit
-    bool recover = false;                   // take over the autosave without asking
-    std::optional<PanelId> panel;           // --panel: headless modes draw only this panel
-    std::optional<std::string> export_plot; // --export-plot: the panel's plot to a PNG (with --screenshot)
-    bool plots = false;                     // --plots: headless modes also draw the docked plots window
-    int skeletons = 1;                      // --skeletons K: the 3D view draws the clip K times (1 to 64), every mode
-    double autosave_interval = 3.0;         // seconds between autosaves while editing
-    std::optional<double> play_for;         // --play-for S: the window measures S seconds of playback
+    bool size_given = false;                 // --size was given (else the window opens at its remembered size)
+    int msaa_samples = 4;                    // --msaa, samples of the 3D view's framebuffer
+    std::optional<float> render_scale;       // --render-scale: the 3D view's fixed scale (0.25 to 1)
+    std::optional<std::string> script;       // script of UI commands: headless, then exit
+    bool recover = false;                    // take over the autosave without asking
+    std::optional<PanelId> panel;            // --panel: headless modes draw only this panel
+    std::optional<std::string> export_plot;  // --export-plot: the panel's plot to a PNG (with --screenshot)
+    bool plots = false;                      // --plots: headless modes also draw the docked plots window
+    int skeletons = 1;                       // --skeletons K: the 3D view draws the clip K times (1 to 64), every mode
+    double autosave_interval = 3.0;          // seconds between autosaves while editing
+    std::optional<double> play_for;          // --play-for S: the window measures S seconds of playback
     bool help = false;
     bool headless() const { return screenshot.has_value() || benchmark_frames > 0; }
 };

@@ -19,7 +19,8 @@ namespace {
 constexpr size_t kMaxScriptBytes = size_t(16) << 20;
 
 int fail(const Error& error) {
-    std::fprintf(stderr, "motex: %s\n", error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
+    std::fprintf(stderr, "motex: %s\n",
+                 error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
     return 1;
 }
 
@@ -75,8 +76,8 @@ public:
     }
     void tick_autosave() {
         const Editor& editor = m_stage.app->editor();
-        if (Status saved = m_autosave.update(editor.state(), editor.revision(), editor.is_clean(), editor.project_path(),
-                                             now_seconds());
+        if (Status saved = m_autosave.update(editor.state(), editor.revision(), editor.is_clean(),
+                                             editor.project_path(), now_seconds());
             !saved)
             std::fprintf(stderr, "motex: warning: autosave failed: %s\n", saved.error().to_string().c_str());
     }
@@ -116,11 +117,13 @@ int run_script_mode(const AppOptions& options) {
         if (Status recovered = recover_autosave(editor, autosave_path, recovered_any); !recovered)
             return fail(recovered.error());
     if (!options.file.empty())
-        if (Status opened = is_project_path(options.file) ? editor.open_project(options.file) : editor.open_clip(options.file);
+        if (Status opened =
+                is_project_path(options.file) ? editor.open_project(options.file) : editor.open_clip(options.file);
             !opened)
             return fail(opened.error());
 
-    Result<HeadlessStage> stage = create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
+    Result<HeadlessStage> stage =
+        create_headless_stage(options.width, options.height, options.msaa_samples, std::move(editor));
     if (stage) {
         stage->app->show_only(options.panel);  // --panel: the script's screenshots show that panel
         stage->app->show_plots(options.plots);
@@ -139,8 +142,9 @@ int run_script_mode(const AppOptions& options) {
     } else if (Result<std::optional<ProjectFile>> waiting = find_recovery(autosave_path); !waiting || *waiting) {
         // A crashed session's work (or a file we cannot read): never write over it.
         autosave.leave_alone();
-        std::fprintf(stderr, "motex: note: keeping the autosave of an earlier session at %s (--recover takes it over); "
-                             "this script's edits are not autosaved\n",
+        std::fprintf(stderr,
+                     "motex: note: keeping the autosave of an earlier session at %s (--recover takes it over); "
+                     "this script's edits are not autosaved\n",
                      autosave_path.c_str());
     }
     WindowScriptHost host(*stage, autosave);

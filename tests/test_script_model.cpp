@@ -2,7 +2,6 @@
 // commands run through the editor and the first bad line stops a script (tests/app/test_script
 // runs scripts in the app).
 #include <catch2/catch.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,18 +54,20 @@ TEST_CASE("scripts run through the editor and stop at the first bad line", "[app
     SECTION("edits, undo and redo") {
         const Status ran = run_text(editor,
                                     "# a comment\n"
-                                    "open \"" + walk + "\"\r\n"
-                                    "add-mark 100\n\n"
-                                    "add-mark 250\n"
-                                    "move-mark 250 260\n"
-                                    "undo\n"
-                                    "assert-marks 100,250\n"
-                                    "redo\n"
-                                    "frame 42\n"
-                                    "screenshot shot.png --frame 7\n"
-                                    "set neighborhood 33\n"
-                                    "assert-dirty\n"
-                                    "assert-marks 100,260\n",
+                                    "open \"" +
+                                        walk +
+                                        "\"\r\n"
+                                        "add-mark 100\n\n"
+                                        "add-mark 250\n"
+                                        "move-mark 250 260\n"
+                                        "undo\n"
+                                        "assert-marks 100,250\n"
+                                        "redo\n"
+                                        "frame 42\n"
+                                        "screenshot shot.png --frame 7\n"
+                                        "set neighborhood 33\n"
+                                        "assert-dirty\n"
+                                        "assert-marks 100,260\n",
                                     log, host);
         INFO((ran ? "" : ran.error().to_string()));
         REQUIRE(ran);

@@ -1,9 +1,8 @@
 // The script's one table of commands (app/model/script.h script_commands()): for every entry the
 // help names it with its arguments, the dispatcher accepts exactly the argument counts its
 // syntax shows, and an unknown command's error lists every command.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <optional>
 #include <sstream>
 #include <string>

@@ -55,7 +55,8 @@ struct ScriptContext {
     Status wrap(Status status) const { return status ? status : Status(fail(describe(status.error()))); }
     // Parses argument `i` as a frame; on failure says what was expected.
     Status frame_arg(size_t i, const char* what, int& out) const {
-        if (!parse_frame(arg(i), out)) return fail("expected " + std::string(what) + " as a frame number, got " + quote_token(arg(i)));
+        if (!parse_frame(arg(i), out))
+            return fail("expected " + std::string(what) + " as a frame number, got " + quote_token(arg(i)));
         return Ok{};
     }
 };
@@ -109,8 +110,8 @@ Status run_export(const ScriptContext& c) {
 Status run_synthesize(const ScriptContext& c) {
     Result<int> frames = c.host.synthesize();
     if (!frames) return c.fail(describe(frames.error()));
-    c.log += "synthesized " + std::to_string(*frames) + " frames (" +
-             method_name(c.editor.state().synthesis.method) + ")\n";
+    c.log +=
+        "synthesized " + std::to_string(*frames) + " frames (" + method_name(c.editor.state().synthesis.method) + ")\n";
     return Ok{};
 }
 
@@ -162,7 +163,8 @@ Status run_open_recent(const ScriptContext& c) {
     if (Status ok = c.frame_arg(0, "N", n); !ok) return ok;
     const std::vector<std::string> recent = c.host.recent_files();
     if (n < 1 || n > int(recent.size()))
-        return c.fail("expected N between 1 and " + std::to_string(recent.size()) + " (the recent files), got " + std::to_string(n));
+        return c.fail("expected N between 1 and " + std::to_string(recent.size()) + " (the recent files), got " +
+                      std::to_string(n));
     log_ui_open(c, recent[size_t(n - 1)], c.host.open_recent(recent[size_t(n - 1)]));
     return Ok{};
 }
@@ -199,7 +201,8 @@ Status run_assert_frames(const ScriptContext& c) {
     int expected = 0;
     if (Status ok = c.frame_arg(0, "N", expected); !ok) return ok;
     if (c.editor.current_frame_count() != expected)
-        return c.fail("expected " + std::to_string(expected) + " frames, got " + std::to_string(c.editor.current_frame_count()));
+        return c.fail("expected " + std::to_string(expected) + " frames, got " +
+                      std::to_string(c.editor.current_frame_count()));
     return Ok{};
 }
 
@@ -207,7 +210,8 @@ Status check_frame_in_clip(const ScriptContext& c, int frame) {
     const int frames = c.editor.current_frame_count();
     if (frames == 0) return c.fail("expected an open clip (open PATH)");
     if (frame < 0 || frame >= frames)
-        return c.fail("expected a frame between 0 and " + std::to_string(frames - 1) + ", got " + std::to_string(frame));
+        return c.fail("expected a frame between 0 and " + std::to_string(frames - 1) + ", got " +
+                      std::to_string(frame));
     return Ok{};
 }
 
@@ -368,7 +372,8 @@ Result<std::vector<ScriptLine>> parse_script(std::string_view text, const std::s
                 break;
             } else if (ch == '"') {
                 const size_t close = row.find('"', i + 1);
-                if (close == std::string_view::npos) return make_error(file, "expected a closing \"", number, int(i) + 1);
+                if (close == std::string_view::npos)
+                    return make_error(file, "expected a closing \"", number, int(i) + 1);
                 line.words.emplace_back(row.substr(i + 1, close - i - 1));
                 i = close + 1;
             } else {

@@ -64,7 +64,9 @@ public:
     virtual void dismiss_error() {}
 
 private:
-    static Error no_app(const std::string& path) { return make_error(path, "expected the app to do this (no window here)"); }
+    static Error no_app(const std::string& path) {
+        return make_error(path, "expected the app to do this (no window here)");
+    }
 };
 
 // A line being run: the editor, the host and the log it writes to (defined in script.cpp).

@@ -1,10 +1,8 @@
 // motex --script end to end: UI commands run through the app's own editor in a hidden window;
 // project files, undo, autosave recovery and export checked on what lands on disk.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "app/app_test_support.h"
@@ -26,8 +24,9 @@ CommandResult run_script(const std::string& dir, const std::string& name, const 
                          const std::string& flags = "") {
     const std::string script = dir + "/" + name;
     REQUIRE(write_file_atomic(script, lines));
-    return run_app("--script " + shell_quote(script) + " --size 640x400 " + flags,
-                   "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
+    return run_app(
+        "--script " + shell_quote(script) + " --size 640x400 " + flags,
+        "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
 }
 
 // A path as a script word (the script reader takes double quotes, not the shell's).
@@ -55,29 +54,33 @@ TEST_CASE("a scripted session saves a project that re-opens with the same marks"
     const std::string dir = scratch_dir("app-script-project");
     const std::string project = dir + "/walk.motex.json";
     const CommandResult r = run_script(dir, "edit.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "add-mark 100\n"
-                                       "add-mark 250\n"
-                                       "add-mark 400\n"
-                                       "move-mark 250 260\n"
-                                       "undo\n"
-                                       "assert-marks 100,250,400\n"
-                                       "redo\n"
-                                       "assert-marks 100,260,400\n"
-                                       "save-project " + quoted(project) + "\n"
-                                       "assert-clean\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "add-mark 100\n"
+                                           "add-mark 250\n"
+                                           "add-mark 400\n"
+                                           "move-mark 250 260\n"
+                                           "undo\n"
+                                           "assert-marks 100,250,400\n"
+                                           "redo\n"
+                                           "assert-marks 100,260,400\n"
+                                           "save-project " +
+                                           quoted(project) +
+                                           "\n"
+                                           "assert-clean\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("ran 11 line(s)") != std::string::npos);
     CHECK(project_marks(project) == std::vector<int>{100, 260, 400});
 
     const CommandResult again = run_script(dir, "check.script",
-                                           "open-project " + quoted(project) + "\n"
-                                           "assert-marks 100,260,400\n"
-                                           "assert-clean\n"
-                                           "remove-mark 100\n"
-                                           "assert-marks 260,400\n"
-                                           "assert-dirty\n");
+                                           "open-project " + quoted(project) +
+                                               "\n"
+                                               "assert-marks 100,260,400\n"
+                                               "assert-clean\n"
+                                               "remove-mark 100\n"
+                                               "assert-marks 260,400\n"
+                                               "assert-dirty\n");
     INFO(again.out << again.err);
     CHECK(again.exit_code == 0);
     // The project given on the command line works the same way.
@@ -89,19 +92,25 @@ TEST_CASE("a scripted session saves a project that re-opens with the same marks"
 TEST_CASE("an edit then its undo saves a project byte for byte equal to the one before", "[app][script][undo]") {
     const std::string dir = scratch_dir("app-script-undo");
     const CommandResult r = run_script(dir, "undo.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "add-mark 50\n"
-                                       "set method tile\n"
-                                       "save-project " + quoted(dir + "/before.motex.json") + "\n"
-                                       "add-mark 80\n"
-                                       "move-mark 50 60\n"
-                                       "set neighborhood 40\n"
-                                       "trim 10 300\n"
-                                       "in-place on\n"
-                                       "detect-marks\n"
-                                       "save-project " + quoted(dir + "/edited.motex.json") + "\n"
-                                       "undo\nundo\nundo\nundo\nundo\nundo\n"
-                                       "save-project " + quoted(dir + "/after.motex.json") + "\n",
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "add-mark 50\n"
+                                           "set method tile\n"
+                                           "save-project " +
+                                           quoted(dir + "/before.motex.json") +
+                                           "\n"
+                                           "add-mark 80\n"
+                                           "move-mark 50 60\n"
+                                           "set neighborhood 40\n"
+                                           "trim 10 300\n"
+                                           "in-place on\n"
+                                           "detect-marks\n"
+                                           "save-project " +
+                                           quoted(dir + "/edited.motex.json") +
+                                           "\n"
+                                           "undo\nundo\nundo\nundo\nundo\nundo\n"
+                                           "save-project " +
+                                           quoted(dir + "/after.motex.json") + "\n",
                                        "");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
@@ -118,10 +127,14 @@ TEST_CASE("an edit then its undo saves a project byte for byte equal to the one 
 TEST_CASE("the ruler shows the stride marks in a scripted screenshot", "[app][script][screenshot]") {
     const std::string dir = scratch_dir("app-script-ruler");
     const CommandResult r = run_script(dir, "ruler.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "screenshot " + quoted(dir + "/plain.png") + "\n"
-                                       "detect-marks\n"
-                                       "screenshot " + quoted(dir + "/marked.png") + " --frame 200\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "screenshot " +
+                                           quoted(dir + "/plain.png") +
+                                           "\n"
+                                           "detect-marks\n"
+                                           "screenshot " +
+                                           quoted(dir + "/marked.png") + " --frame 200\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     const RgbImage plain = load_png(dir + "/plain.png"), marked = load_png(dir + "/marked.png");
@@ -147,16 +160,23 @@ int preview_pixels(const RgbImage& image) {
 TEST_CASE("a scripted synthesis shows the new walk beside the clip and exports it", "[app][script][synthesis]") {
     const std::string dir = scratch_dir("app-script-synthesis");
     const CommandResult r = run_script(dir, "synth.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "screenshot " + quoted(dir + "/before.png") + " --frame 100\n"
-                                       "set method tile\n"
-                                       "set frames 600\n"
-                                       "set seed 7\n"
-                                       "synthesize\n"
-                                       "screenshot " + quoted(dir + "/after.png") + " --frame 100\n"
-                                       "export-synthesis " + quoted(dir + "/tile.bvh") + "\n"
-                                       "undo\n"
-                                       "assert-dirty\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "screenshot " +
+                                           quoted(dir + "/before.png") +
+                                           " --frame 100\n"
+                                           "set method tile\n"
+                                           "set frames 600\n"
+                                           "set seed 7\n"
+                                           "synthesize\n"
+                                           "screenshot " +
+                                           quoted(dir + "/after.png") +
+                                           " --frame 100\n"
+                                           "export-synthesis " +
+                                           quoted(dir + "/tile.bvh") +
+                                           "\n"
+                                           "undo\n"
+                                           "assert-dirty\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("synthesized 600 frames (tile)") != std::string::npos);
@@ -166,8 +186,8 @@ TEST_CASE("a scripted synthesis shows the new walk beside the clip and exports i
     REQUIRE(exported.ok());
     CHECK(exported->frame_count() == 600);
     // Nothing synthesized yet: export-synthesis refuses with the line number.
-    const CommandResult none = run_script(dir, "none.script", "open " + quoted(kWalk) + "\nexport-synthesis " +
-                                                                 quoted(dir + "/never.bvh") + "\n");
+    const CommandResult none = run_script(
+        dir, "none.script", "open " + quoted(kWalk) + "\nexport-synthesis " + quoted(dir + "/never.bvh") + "\n");
     CHECK(none.exit_code == 1);
     CHECK(none.err.find("none.script:2") != std::string::npos);
 }
@@ -176,12 +196,13 @@ TEST_CASE("autosave lets the next start recover the edits of a killed session", 
     const std::string dir = scratch_dir("app-script-autosave");
     const std::string autosave = dir + "/state/motex/autosave.motex.json";
     const CommandResult killed = run_script(dir, "crash.script",
-                                            "open " + quoted(kWalk) + "\n"
-                                            "add-mark 120\n"
-                                            "add-mark 240\n"
-                                            "trim 20 500\n"
-                                            "crash\n"
-                                            "add-mark 360\n",
+                                            "open " + quoted(kWalk) +
+                                                "\n"
+                                                "add-mark 120\n"
+                                                "add-mark 240\n"
+                                                "trim 20 500\n"
+                                                "crash\n"
+                                                "add-mark 360\n",
                                             "--autosave-interval 0");
     INFO(killed.out << killed.err);
     CHECK(killed.exit_code != 0);
@@ -192,7 +213,8 @@ TEST_CASE("autosave lets the next start recover the edits of a killed session", 
         const CommandResult recovered = run_script(dir, "recover.script",
                                                    "assert-marks 120,240\n"
                                                    "assert-dirty\n"
-                                                   "export " + quoted(dir + "/recovered.bvh") + "\n",
+                                                   "export " +
+                                                       quoted(dir + "/recovered.bvh") + "\n",
                                                    "--recover");
         INFO(recovered.out << recovered.err);
         CHECK(recovered.exit_code == 0);
@@ -212,12 +234,18 @@ TEST_CASE("autosave lets the next start recover the edits of a killed session", 
 TEST_CASE("an exported trimmed clip re-imports with core's loader", "[app][script][export]") {
     const std::string dir = scratch_dir("app-script-export");
     const CommandResult r = run_script(dir, "export.script",
-                                       "open " + quoted(kWalk) + "\n"
-                                       "trim 10 100\n"
-                                       "export " + quoted(dir + "/trimmed.bvh") + "\n"
-                                       "in-place on\n"
-                                       "export " + quoted(dir + "/in_place.bvh") + "\n"
-                                       "export " + quoted(dir + "/in_place.glb") + "\n");
+                                       "open " + quoted(kWalk) +
+                                           "\n"
+                                           "trim 10 100\n"
+                                           "export " +
+                                           quoted(dir + "/trimmed.bvh") +
+                                           "\n"
+                                           "in-place on\n"
+                                           "export " +
+                                           quoted(dir + "/in_place.bvh") +
+                                           "\n"
+                                           "export " +
+                                           quoted(dir + "/in_place.glb") + "\n");
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     LoadOptions as_the_app;
@@ -232,7 +260,8 @@ TEST_CASE("an exported trimmed clip re-imports with core's loader", "[app][scrip
     CHECK(in_place->frame_count() == 91);
     CHECK(trimmed->fps == Approx(120.0));
     // Its first frame is the source's frame 10 (to the BVH writer's rounding).
-    for (int c = 0; c < source->channel_count(); ++c) CHECK(trimmed->frames(0, c) == Approx(source->frames(10, c)).margin(1e-3));
+    for (int c = 0; c < source->channel_count(); ++c)
+        CHECK(trimmed->frames(0, c) == Approx(source->frames(10, c)).margin(1e-3));
     const int root = root_motion_joint(*in_place);
     const int x = in_place->column_of(root, ChannelType::Xposition);
     const int z = in_place->column_of(root, ChannelType::Zposition);
@@ -248,14 +277,16 @@ TEST_CASE("bad scripts and bad project files exit 1 naming the file and line", "
     const std::string dir = scratch_dir("app-script-invalid");
     SECTION("a project file that is not a motex project") {
         const std::string bad = dir + "/broken.motex.json";
-        REQUIRE(write_file_atomic(bad, "{\"format\": \"motex-project\", \"version\": 1,\n \"clips\": [{\"path\": 7}]}\n"));
+        REQUIRE(
+            write_file_atomic(bad, "{\"format\": \"motex-project\", \"version\": 1,\n \"clips\": [{\"path\": 7}]}\n"));
         const CommandResult r = run_script(dir, "bad.script", "add-mark 1\n", "");
         CHECK(r.exit_code == 1);
         const CommandResult p = run_script(dir, "open.script", "\nopen-project " + quoted(bad) + "\n");
         INFO(p.out << p.err);
         CHECK(p.exit_code == 1);
         CHECK(p.err.find("open.script:2: error: open-project: ") != std::string::npos);
-        CHECK(p.err.find("broken.motex.json: error: expected clips[0].path to be a string, got 7") != std::string::npos);
+        CHECK(p.err.find("broken.motex.json: error: expected clips[0].path to be a string, got 7") !=
+              std::string::npos);
         const CommandResult shot = run_app("--screenshot " + shell_quote(dir + "/never.png") + " " + shell_quote(bad));
         CHECK(shot.exit_code == 1);
         CHECK(shot.err.find("broken.motex.json") != std::string::npos);

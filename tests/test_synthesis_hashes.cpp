@@ -1,11 +1,13 @@
 // One seed, the same walk on any machine: every method's output texture for seed 1 on a real
-// clip has a fixed hash (FNV-1a over the bytes of its values, in column-major order). The
+// clip has a fixed hash (FNV-1a over its values rounded to 1e-6, in column-major order: the
+// last bits of a blended or decoded value may differ between CPUs' vector paths, the walk
+// itself may not). The
 // draws go through motex::Random (core/random.h), not the standard library's distributions,
 // whose numbers differ between library versions; a changed hash here means a changed walk.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <optional>
 
 #include "core/io/motion_file.h"
 #include "core/synth/synthesis.h"
@@ -18,27 +20,30 @@ namespace {
 
 std::uint64_t fnv1a(const TextureMatrix& values) {
     std::uint64_t hash = 0xcbf29ce484222325ull;
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-    for (size_t i = 0; i < static_cast<size_t>(values.size()) * sizeof(double); ++i) {
-        hash ^= bytes[i];
-        hash *= 0x100000001b3ull;
+    for (Eigen::Index i = 0; i < values.size(); ++i) {
+        const auto micro = static_cast<std::uint64_t>(std::llround(values.data()[i] * 1e6));
+        for (int byte = 0; byte < 8; ++byte) {
+            hash ^= (micro >> (8 * byte)) & 0xffu;
+            hash *= 0x100000001b3ull;
+        }
     }
     return hash;
 }
 
 struct ExpectedHash {
     Method method;
-    std::optional<std::uint64_t> hash;  // nullopt: not fixed yet, the run only prints it
+    std::uint64_t hash;
 };
 
-// One line per method. pixel and joint are printed only: their shared per-sample search is
-// being rewritten beside this change, and the lead fixes their values after the merge.
+// One line per method.
+// Against the draws of libstdc++ 12's distributions before Random: patch, tile and pixel come
+// out the same (Random::index maps a 64-bit draw as uniform_int_distribution does there); pca
+// differs through its normals (Random::normal), joint through the coherence it now shares
+// with pixel.
 const ExpectedHash kExpected[] = {
-    {Method::Patch, 0x4aa96d999ea87cb7ull},  // the same as with std::uniform_int_distribution (libstdc++ 12)
-    {Method::Tile, 0x63f43e28230af4d7ull},   // the same as with std::uniform_int_distribution (libstdc++ 12)
-    {Method::Pca, 0x737a667c89da5e6aull},    // was 0xeaf3ad2d7bfc95b2 with std::normal_distribution
-    {Method::Pixel, std::nullopt},           // the lead fixes it after the merge
-    {Method::Joint, std::nullopt},           // the lead fixes it after the merge
+    {Method::Patch, 0x18461bb8ca1e8fa2ull}, {Method::Tile, 0xf7d0a9170876a84bull},
+    {Method::Pca, 0x522e7ac325be9aa8ull},   {Method::Pixel, 0x4cc56b81b62a5686ull},
+    {Method::Joint, 0x402835b6d5f3f692ull},
 };
 
 }  // namespace
@@ -60,6 +65,6 @@ TEST_CASE("seed 1 gives a fixed output texture for every method on 07_05") {
         char hex[19];
         std::snprintf(hex, sizeof hex, "0x%016llx", static_cast<unsigned long long>(hash));
         WARN(method_name(expected.method) << " seed 1: " << hex);
-        if (expected.hash) CHECK(hash == *expected.hash);
+        CHECK(hash == expected.hash);
     }
 }

@@ -4,7 +4,20 @@
 #include <cmath>
 #include <string>
 
+#include "core/synth/settings.h"
+
 namespace motex {
+
+Status check_join_params(const JoinParams& s, int min_overlap) {
+    if (s.frames < 1 || s.frames > kMaxSynthesisFrames)
+        return engine_error("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
+                            std::to_string(s.frames));
+    if (s.overlap < min_overlap || s.overlap > kMaxOverlapFrames)
+        return engine_error("expected overlap in [" + std::to_string(min_overlap) + ", " +
+                            std::to_string(kMaxOverlapFrames) + "], got " + std::to_string(s.overlap));
+    if (s.blend < 0) return engine_error("expected blend >= 0, got " + std::to_string(s.blend));
+    return Ok{};
+}
 
 Status check_textures(const Skeleton& skeleton, const std::vector<Texture>& inputs) {
     if (inputs.empty()) return engine_error("expected at least one input clip");

@@ -3,6 +3,7 @@
 // their inputs, the fast overlap search, the per-joint seam join with provenance and the copy
 // of whole rows. The column weights they compare in are texture_column_weights
 // (core/texture.h), which analysis uses too.
+#include <cstdint>
 #include <vector>
 
 #include "core/eigen.h"
@@ -13,6 +14,17 @@
 #include "core/texture.h"
 
 namespace motex {
+
+// What the three methods that join pieces (patch, tile, pca) take alike.
+struct JoinParams {
+    int frames = 1200;  // output length, 1 .. kMaxSynthesisFrames
+    std::uint64_t seed = 1;
+    int overlap = 20;  // frames of each join, min_overlap .. kMaxOverlapFrames
+    int blend = 4;     // frames cross-faded around each joint's cut, 0 or more
+};
+
+// Ok when frames, overlap (at least `min_overlap`) and blend are in range; else the broken rule.
+Status check_join_params(const JoinParams& params, int min_overlap);
 
 // Ok when the textures can be searched together as clips of `skeleton` (at least one, same
 // columns, joints in range, finite values); otherwise says what is wrong.

@@ -45,17 +45,11 @@ std::vector<Window> near_best_windows(const std::vector<Eigen::VectorXd>& distan
 }
 
 Status check_patch_params(const PatchParams& s) {
-    if (s.frames < 1 || s.frames > kMaxSynthesisFrames)
-        return engine_error("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
-                            std::to_string(s.frames));
-    if (s.overlap < 1 || s.overlap > kMaxOverlapFrames)
-        return engine_error("expected overlap in [1, " + std::to_string(kMaxOverlapFrames) + "], got " +
-                            std::to_string(s.overlap));
+    if (Status joins = check_join_params(s, 1); !joins) return joins;
     if (s.patch_frames < 1 || s.patch_frames > kMaxSynthesisFrames)
         return engine_error("expected patch_frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
                             std::to_string(s.patch_frames));
     if (s.min_jump < 0) return engine_error("expected min_jump >= 0, got " + std::to_string(s.min_jump));
-    if (s.blend < 0) return engine_error("expected blend >= 0, got " + std::to_string(s.blend));
     if (!(s.epsilon >= 0.0) || !std::isfinite(s.epsilon))
         return engine_error("expected epsilon >= 0, got " + std::to_string(s.epsilon));
     return Ok{};

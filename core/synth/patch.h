@@ -7,18 +7,15 @@
 
 #include "core/eigen.h"
 #include "core/error.h"
+#include "core/synth/join.h"
 #include "core/synth/method.h"
 
 namespace motex {
 
-struct PatchParams {
-    int frames = 1200;  // output length, 1 .. kMaxSynthesisFrames
-    std::uint64_t seed = 1;
-    int overlap = 20;        // frames of overlap searched and cut in, 1 .. kMaxOverlapFrames
-    int patch_frames = 120;  // frames each piece adds, 1 .. kMaxSynthesisFrames
-    int min_jump = 60;       // a piece may not continue within this many frames of where the tail came from
-    int blend = 4;           // frames cross-faded around each joint's cut
-    double epsilon = 0.1;    // windows within (1 + epsilon) of the best are drawn from
+struct PatchParams : JoinParams {  // overlap at least 1
+    int patch_frames = 120;        // frames each piece adds, 1 .. kMaxSynthesisFrames
+    int min_jump = 60;             // a piece may not continue within this many frames of where the tail came from
+    double epsilon = 0.1;          // windows within (1 + epsilon) of the best are drawn from
 };
 
 // Patch synthesis of params.frames frames from input.textures (clips of one skeleton; no

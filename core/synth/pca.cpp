@@ -167,13 +167,7 @@ std::string explained_note(const PcaModel& model) {
 }
 
 Status check_params(const PcaSynthesisParams& s) {
-    if (s.frames < 1 || s.frames > kMaxSynthesisFrames)
-        return engine_error("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
-                            std::to_string(s.frames));
-    if (s.overlap < 0 || s.overlap > kMaxOverlapFrames)
-        return engine_error("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
-                            std::to_string(s.overlap));
-    if (s.blend < 0) return engine_error("expected blend >= 0, got " + std::to_string(s.blend));
+    if (Status joins = check_join_params(s, 0); !joins) return joins;
     for (double c : s.coefficients)
         if (!std::isfinite(c)) return engine_error("expected finite PCA coefficients");
     return Ok{};

@@ -12,6 +12,7 @@
 #include "core/eigen.h"
 #include "core/error.h"
 #include "core/random.h"
+#include "core/synth/join.h"
 #include "core/synth/method.h"
 #include "core/texture.h"
 
@@ -86,12 +87,8 @@ double mahalanobis_distance(const std::vector<double>& coefficients);
 // lies farther from the mean than the real ones). Empty for K = 0.
 std::vector<double> random_coefficients(const PcaModel& model, Random& random);
 
-struct PcaSynthesisParams {
-    int frames = 1200;  // output length, 1 .. kMaxSynthesisFrames
-    std::uint64_t seed = 1;
-    int overlap = 20;                  // frames of each join (and of the model's lead-in), 0 .. kMaxOverlapFrames
-    int blend = 4;                     // frames cross-faded around each joint's cut
-    std::vector<double> coefficients;  // per component, in sigma (empty: random per stride)
+struct PcaSynthesisParams : JoinParams {  // overlap (also the model's lead-in) may be 0
+    std::vector<double> coefficients;     // per component, in sigma (empty: random per stride)
 };
 
 // PCA synthesis of params.frames frames from input.textures and input.strides. Each new

@@ -72,36 +72,35 @@ Result<std::vector<std::vector<Stride>>> strides_for(const std::vector<Motion>& 
     return clip_strides(clips, settings.boundaries);
 }
 
-PatchParams patch_params(const SynthesisSettings& settings) {
-    PatchParams params;
-    params.frames = settings.frames;
-    params.seed = settings.seed;
-    params.overlap = settings.overlap;
-    params.patch_frames = settings.patch_frames;
-    params.min_jump = settings.min_jump;
-    params.blend = settings.blend;
-    params.epsilon = settings.epsilon;
-    return params;
+// The settings the three joining methods share.
+template <class Params>
+Params join_params(const SynthesisSettings& s) {
+    Params p;
+    p.frames = s.frames;
+    p.seed = s.seed;
+    p.overlap = s.overlap;
+    p.blend = s.blend;
+    return p;
 }
 
-TileParams tile_params(const SynthesisSettings& settings) {
-    TileParams params;
-    params.frames = settings.frames;
-    params.seed = settings.seed;
-    params.overlap = settings.overlap;
-    params.blend = settings.blend;
-    params.stride_order = settings.stride_order;
-    return params;
+PatchParams patch_params(const SynthesisSettings& s) {
+    PatchParams p = join_params<PatchParams>(s);
+    p.patch_frames = s.patch_frames;
+    p.min_jump = s.min_jump;
+    p.epsilon = s.epsilon;
+    return p;
 }
 
-PcaSynthesisParams pca_params(const SynthesisSettings& settings) {
-    PcaSynthesisParams params;
-    params.frames = settings.frames;
-    params.seed = settings.seed;
-    params.overlap = settings.overlap;
-    params.blend = settings.blend;
-    params.coefficients = settings.pca_coefficients;
-    return params;
+TileParams tile_params(const SynthesisSettings& s) {
+    TileParams p = join_params<TileParams>(s);
+    p.stride_order = s.stride_order;
+    return p;
+}
+
+PcaSynthesisParams pca_params(const SynthesisSettings& s) {
+    PcaSynthesisParams p = join_params<PcaSynthesisParams>(s);
+    p.coefficients = s.pca_coefficients;
+    return p;
 }
 
 Result<MethodOutput> run_method(const MethodInput& input, const SynthesisSettings& settings, RunControl& control) {

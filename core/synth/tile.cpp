@@ -37,13 +37,7 @@ Result<MethodOutput> synthesize_tile(const MethodInput& input, const TileParams&
     const Skeleton& skeleton = input.skeleton;
     const std::vector<Texture>& inputs = input.textures;
     if (Status ok = check_textures(skeleton, inputs); !ok) return ok.error();
-    if (params.frames < 1 || params.frames > kMaxSynthesisFrames)
-        return engine_error("expected frames in [1, " + std::to_string(kMaxSynthesisFrames) + "], got " +
-                            std::to_string(params.frames));
-    if (params.overlap < 0 || params.overlap > kMaxOverlapFrames)
-        return engine_error("expected overlap in [0, " + std::to_string(kMaxOverlapFrames) + "], got " +
-                            std::to_string(params.overlap));
-    if (params.blend < 0) return engine_error("expected blend >= 0, got " + std::to_string(params.blend));
+    if (Status joins = check_join_params(params, 0); !joins) return joins.error();
     Result<std::vector<PlacedStride>> listed = strides_in_clip_order(inputs, input.strides);
     if (!listed) return listed.error();
     const std::vector<PlacedStride>& all = *listed;

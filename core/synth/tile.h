@@ -6,15 +6,12 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/synth/join.h"
 #include "core/synth/method.h"
 
 namespace motex {
 
-struct TileParams {
-    int frames = 1200;  // output length, 1 .. kMaxSynthesisFrames
-    std::uint64_t seed = 1;
-    int overlap = 20;               // frames of each join, 0 .. kMaxOverlapFrames
-    int blend = 4;                  // frames cross-faded around each joint's cut
+struct TileParams : JoinParams {    // overlap may be 0
     std::vector<int> stride_order;  // indices of strides_in_clip_order to place (empty: random)
 };
 

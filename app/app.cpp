@@ -94,12 +94,14 @@ void App::update(double seconds) {
     if (m_document) m_viewport.follow(*m_document, m_playback.frame());
 }
 
+void App::cancel_synthesis() {
+    m_job.cancel();
+    m_synthesis_status.cancel_requested = false;
+    m_synthesis_status.message = "synthesis cancelled";
+}
+
 void App::update_synthesis_progress() {
-    if (m_synthesis_status.cancel_requested) {
-        m_job.cancel();
-        m_synthesis_status.cancel_requested = false;
-        m_synthesis_status.message = "synthesis cancelled";
-    }
+    if (m_synthesis_status.cancel_requested) cancel_synthesis();
     m_synthesis_status.running = m_job.busy();
     m_synthesis_status.progress = m_job.progress();
     m_synthesis_status.running_seconds = m_job.running_seconds();

@@ -68,6 +68,12 @@ public:
     void allow_live_preview(bool allowed) { m_live_allowed = allowed; }
     // Synthesizes from the current clip and settings now and waits for the result (scripts).
     Status synthesize_now();
+    // Starts a synthesis without waiting (scripts; what the live preview does); how far the
+    // running one is (0 .. 1) and whether one runs; the Synthesis window's Cancel button.
+    Status start_synthesis() { return request_synthesis(); }
+    double synthesis_progress() const { return m_job.progress(); }
+    bool synthesis_running() const { return m_job.busy(); }
+    void cancel_synthesis();
     // The last synthesized walk, shown beside the clip (null before the first).
     const Document* preview() const { return m_preview ? m_preview.get() : nullptr; }
 

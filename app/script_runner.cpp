@@ -3,6 +3,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <thread>
 
 #include "app/headless_stage.h"
 #include "app/model/app_settings.h"
@@ -46,6 +47,31 @@ public:
         m_stage.app->sync_document(false);
         if (Status done = m_stage.app->synthesize_now(); !done) return done.error();
         return m_stage.app->preview()->frame_count();
+    }
+    Status start_synthesis() override {
+        m_stage.app->sync_document(false);
+        return m_stage.app->start_synthesis();
+    }
+    Status wait_for_synthesis(double progress) override {
+        constexpr auto kPoll = std::chrono::milliseconds(2);
+        while (m_stage.app->synthesis_progress() < progress) {
+            if (!m_stage.app->synthesis_running())
+                return engine_error("expected a synthesis running to progress " + std::to_string(progress) +
+                                    ", but none is");
+            std::this_thread::sleep_for(kPoll);
+        }
+        return Ok{};
+    }
+    // As the button, and then until the run has stopped, so the next line sees it stopped.
+    Status cancel_synthesis() override {
+        constexpr auto kLongest = std::chrono::seconds(5);
+        m_stage.app->cancel_synthesis();
+        const auto end = std::chrono::steady_clock::now() + kLongest;
+        while (m_stage.app->synthesis_running()) {
+            if (std::chrono::steady_clock::now() > end) return engine_error("expected the cancelled synthesis to stop");
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return Ok{};
     }
     Status export_synthesis(const std::string& path) override {
         const Document* preview = m_stage.app->preview();

@@ -71,7 +71,7 @@ Shown shown_arguments(const std::string& arguments) {
 
 TEST_CASE("the script's help names every command of the table with its arguments", "[app-model][script]") {
     const std::vector<ScriptCommand>& commands = script_commands();
-    REQUIRE(commands.size() == 29);
+    REQUIRE(commands.size() == 32);
     const std::vector<std::string> lines = split(script_help_text(), "\n");
     for (const ScriptCommand& command : commands) {
         INFO(command.name);
@@ -142,5 +142,5 @@ TEST_CASE("an unknown command's error lists every command, in alphabetical order
     }
     CHECK(std::is_sorted(listed.begin(), listed.end()));
     CHECK(listed.front() == "add-mark");
-    CHECK(listed.back() == "undo");
+    CHECK(listed.back() == "wait-progress");
 }

@@ -115,6 +115,21 @@ Status run_synthesize(const ScriptContext& c) {
     return Ok{};
 }
 
+Status run_start_synthesis(const ScriptContext& c) {
+    if (Status started = c.host.start_synthesis(); !started) return c.fail(describe(started.error()));
+    c.log += "started a synthesis (" + std::string(method_name(c.editor.state().synthesis.method)) + ")\n";
+    return Ok{};
+}
+
+Status run_wait_progress(const ScriptContext& c) {
+    double progress = 0.0;
+    if (!parse_double(c.arg(0), progress) || !(progress >= 0.0 && progress <= 1.0))
+        return c.fail("expected a progress between 0 and 1, got " + quote_token(c.arg(0)));
+    return c.wrap(c.host.wait_for_synthesis(progress));
+}
+
+Status run_cancel_synthesis(const ScriptContext& c) { return c.wrap(c.host.cancel_synthesis()); }
+
 Status run_export_synthesis(const ScriptContext& c) {
     if (Status saved = c.host.export_synthesis(c.arg(0)); !saved) return c.fail(describe(saved.error()));
     c.log += "exported " + c.arg(0) + "\n";
@@ -320,6 +335,10 @@ std::vector<ScriptCommand> make_script_commands() {
          run_synthesize},
         {"export-synthesis", "PATH", "writes the last synthesized walk (.bvh, .gltf, .glb)", 1, 1,
          run_export_synthesis},
+        {"start-synthesis", "", "starts synthesizing in the background, as the live preview does", 0, 0,
+         run_start_synthesis},
+        {"wait-progress", "P", "waits until the running synthesis has come to P (0 to 1)", 1, 1, run_wait_progress},
+        {"cancel-synthesis", "", "the Synthesis window's Cancel button", 0, 0, run_cancel_synthesis},
         // checks
         {"assert-error", "TEXT|none", "checks the error dialog says TEXT, then closes it with OK; or that none is up",
          1, 1, run_assert_error},

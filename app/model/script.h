@@ -37,6 +37,15 @@ public:
     virtual Result<int> synthesize() = 0;
     // Writes the last synthesized walk (.bvh, .gltf, .glb).
     virtual Status export_synthesis(const std::string& path) = 0;
+    // Starts a synthesis in the background, as the live preview does (its progress shows in
+    // the Synthesis window); waits until the running one has come to `progress` (0 .. 1), or
+    // fails when none runs; cancels it as the window's Cancel button does.
+    virtual Status start_synthesis() { return no_app("start-synthesis"); }
+    virtual Status wait_for_synthesis(double progress) {
+        (void)progress;
+        return no_app("wait-progress");
+    }
+    virtual Status cancel_synthesis() { return no_app("cancel-synthesis"); }
     // After every line (the app refreshes its view and ticks the autosave here).
     virtual void after_line(const ScriptLine& line) = 0;
     // Ends the process without any clean-up, as a crash would.

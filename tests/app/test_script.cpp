@@ -192,6 +192,50 @@ TEST_CASE("a scripted synthesis shows the new walk beside the clip and exports i
     CHECK(none.err.find("none.script:2") != std::string::npos);
 }
 
+// The Synthesis window's progress bar fill (ImGui's dark style, PlotHistogram: 0.90, 0.70, 0)
+// inside the window's place at the top left.
+int progress_bar_pixels(const RgbImage& image) {
+    int count = 0;
+    for (int y = 0; y < std::min(image.height, 420); ++y)
+        for (int x = 0; x < std::min(image.width, 330); ++x) {
+            const auto p = image.at(x, y);
+            count += (std::abs(p[0] - 230) < 8 && std::abs(p[1] - 179) < 8 && p[2] < 8) ? 1 : 0;
+        }
+    return count;
+}
+
+TEST_CASE("a long synthesis shows a progress bar in the Synthesis window, and Cancel ends it",
+          "[app][script][synthesis]") {
+    const std::string dir = scratch_dir("app-script-progress");
+    const std::string script = dir + "/progress.script";
+    // pixel at the longest output runs for about a minute: the bar shows after 0.3 s.
+    REQUIRE(write_file_atomic(script, "open " + quoted(kWalk) + "\n" +
+                                          "set method pixel\n"
+                                          "set frames 200000\n"
+                                          "start-synthesis\n"
+                                          "wait-progress 0.15\n"
+                                          "screenshot " +
+                                          quoted(dir + "/running.png") + "\n" +
+                                          "cancel-synthesis\n"
+                                          "screenshot " +
+                                          quoted(dir + "/cancelled.png") + "\n"));
+    const CommandResult r = run_app(
+        "--script " + shell_quote(script) + " --size 1280x720",
+        "XDG_STATE_HOME=" + shell_quote(dir + "/state") + " XDG_CONFIG_HOME=" + shell_quote(dir + "/config") + " ");
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("started a synthesis (pixel)") != std::string::npos);
+    const int running = progress_bar_pixels(load_png(dir + "/running.png"));
+    const int cancelled = progress_bar_pixels(load_png(dir + "/cancelled.png"));
+    WARN("progress bar fill: " << running << " pixels while running, " << cancelled << " after Cancel");
+    CHECK(running > 100);
+    CHECK(cancelled < 10);
+    // Nothing running: the wait refuses with the line number.
+    const CommandResult idle = run_script(dir, "idle.script", "open " + quoted(kWalk) + "\nwait-progress 0.5\n");
+    CHECK(idle.exit_code == 1);
+    CHECK(idle.err.find("idle.script:2") != std::string::npos);
+}
+
 TEST_CASE("autosave lets the next start recover the edits of a killed session", "[app][script][autosave]") {
     const std::string dir = scratch_dir("app-script-autosave");
     const std::string autosave = dir + "/state/motex/autosave.motex.json";
@@ -331,5 +375,6 @@ TEST_CASE("motex --help lists the script's commands, and an unknown one's error 
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("jump.script:2: error: expected a command (add-mark, assert-clean, assert-clip, assert-dirty, ") !=
           std::string::npos);
-    CHECK(r.err.find(", set, set-view, synthesize, trim, undo), got 'jump'") != std::string::npos);
+    CHECK(r.err.find(", set, set-view, start-synthesis, synthesize, trim, undo, wait-progress), got 'jump'") !=
+          std::string::npos);
 }

@@ -15,6 +15,7 @@
 #include "core/synth/settings.h"
 #include "core/texture.h"
 #include "support.h"
+#include "synth_support.h"
 
 using namespace motex;
 
@@ -57,17 +58,6 @@ Result<MethodOutput> joint(const std::vector<Texture>& textures, const Skeleton&
 
 double max_abs_step(const Eigen::Ref<const Eigen::VectorXd>& column) {
     return (column.tail(column.size() - 1) - column.head(column.size() - 1)).cwiseAbs().maxCoeff();
-}
-
-// How often a column's source does not continue, per 100 output frames after the seed block,
-// averaged over the columns.
-double column_jumps_per_100_frames(const MethodOutput& o, int seed_frames) {
-    long long jumps = 0;
-    const Provenance& p = o.provenance;
-    for (Eigen::Index c = 0; c < p.frame.cols(); ++c)
-        for (Eigen::Index t = seed_frames; t < p.frame.rows(); ++t)
-            jumps += p.clip(t, c) != p.clip(t - 1, c) || p.frame(t, c) != p.frame(t - 1, c) + 1 ? 1 : 0;
-    return 100.0 * static_cast<double>(jumps) / static_cast<double>(p.frame.cols() * (p.frame.rows() - seed_frames));
 }
 
 }  // namespace
@@ -152,7 +142,7 @@ TEST_CASE("joint grows a CMU walk that keeps walking", "[synth][joint]") {
         // 100 frames; physical 10.1-12.9 and 90-94 of 100. Without coherence (a draw among the
         // picks every frame) it was 33-49 per column and a seam in every frame.
         const bool physical = weighting == Weighting::Physical;
-        const double jumps = column_jumps_per_100_frames(o, 20);
+        const double jumps = test::column_jumps_per_100_frames(o, 20);
         const double seams = 100.0 * static_cast<double>(o.seams.size()) / (o.values.rows() - 20);
         INFO("jumps per column per 100 frames " << jumps << ", seams per 100 frames " << seams);
         CHECK(jumps > 1.5);

@@ -13,6 +13,7 @@
 #include "core/synth/settings.h"
 #include "core/texture.h"
 #include "support.h"
+#include "synth_support.h"
 
 using namespace motex;
 
@@ -58,17 +59,6 @@ PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
     p.seed = seed;
     p.weighting = weighting;
     return p;
-}
-
-// How often a column's source does not continue, per 100 output frames after the seed block,
-// averaged over the columns.
-double column_jumps_per_100_frames(const MethodOutput& o, int seed_frames) {
-    long long jumps = 0;
-    const Provenance& p = o.provenance;
-    for (Eigen::Index c = 0; c < p.frame.cols(); ++c)
-        for (Eigen::Index t = seed_frames; t < p.frame.rows(); ++t)
-            jumps += p.clip(t, c) != p.clip(t - 1, c) || p.frame(t, c) != p.frame(t - 1, c) + 1 ? 1 : 0;
-    return 100.0 * static_cast<double>(jumps) / static_cast<double>(p.frame.cols() * (p.frame.rows() - seed_frames));
 }
 
 }  // namespace
@@ -154,7 +144,7 @@ TEST_CASE("pixel grows a CMU walk that keeps walking", "[synth][pixel]") {
         // its 5 neighbours, so some channel jumps almost every frame). Jumping at every pick
         // (no coherence) was 35-49 per channel per 100 frames for joint.
         const bool physical = weighting == Weighting::Physical;
-        const double jumps = column_jumps_per_100_frames(o, 20);
+        const double jumps = test::column_jumps_per_100_frames(o, 20);
         const double seams = 100.0 * static_cast<double>(o.seams.size()) / (o.values.rows() - 20);
         INFO("jumps per channel per 100 frames " << jumps << ", seams per 100 frames " << seams);
         CHECK(jumps > 1.5);

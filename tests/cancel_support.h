@@ -9,6 +9,15 @@
 
 namespace motex::test {
 
+// The bound a cancel must be seen within: 20 ms (the contract). An instrumented build spends
+// most of that giving back the output's memory (a 20000-frame pixel run: 15 ms under
+// AddressSanitizer, 0.3 ms without), so it is checked there against a looser bound.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kCancelBoundMs = 100.0;
+#else
+constexpr double kCancelBoundMs = 20.0;
+#endif
+
 struct CancelledRun {
     bool finished_first = false;      // the run ended before it reached `cancel_at`
     bool cancelled = false;           // it returned cancelled_error()

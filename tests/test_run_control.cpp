@@ -58,7 +58,7 @@ TEST_CASE("a cancel in the middle of a long patch, tile or pca run returns withi
             WARN(method_name(method) << ": cancelled at progress " << attempt.progress_at_cancel << ", returned "
                                      << attempt.latency_ms << " ms after the cancel");
         });
-        CHECK(best_ms < 20.0);
+        CHECK(best_ms < test::kCancelBoundMs);
     }
 }
 

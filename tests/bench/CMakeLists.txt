@@ -12,3 +12,6 @@ target_compile_definitions(bench_memory PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_D
 add_executable(figures_metrics figures_metrics.cpp)
 target_link_libraries(figures_metrics PRIVATE motex_core motex_warnings)
 target_compile_definitions(figures_metrics PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")
+add_executable(figures_goals figures_goals.cpp)
+target_link_libraries(figures_goals PRIVATE motex_core motex_warnings)
+target_compile_definitions(figures_goals PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")

@@ -180,13 +180,9 @@ void App::display(const Layout& layout) {
 }
 
 Status App::set_view(const std::string& name, bool shown) {
-    OverlayOptions& options = m_viewport.overlay_options();
-    bool* toggle = name == "trails"         ? &options.trails
-                   : name == "contacts"     ? &options.contacts
-                   : name == "stride-marks" ? &options.stride_marks
-                                            : nullptr;
-    if (toggle == nullptr) return make_error("", "expected trails, contacts or stride-marks, got \"" + name + "\"");
-    *toggle = shown;
+    const OverlaySwitch* overlay = find_overlay_switch(name);
+    if (overlay == nullptr) return make_error("", "expected " + overlay_switch_choices() + ", got \"" + name + "\"");
+    m_viewport.overlay_options().*overlay->shown = shown;
     return Ok{};
 }
 

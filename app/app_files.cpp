@@ -15,9 +15,8 @@ namespace {
 constexpr const char* kHistoryPanel = "history";
 constexpr const char* kSynthesisPanel = "synthesis";
 // The viewport's overlays are remembered with the panels (settings' "panels" map).
-constexpr const char* kTrailsOverlay = "overlay-trails";
-constexpr const char* kContactsOverlay = "overlay-contacts";
-constexpr const char* kStrideMarksOverlay = "overlay-stride-marks";
+
+std::string settings_key(const OverlaySwitch& overlay) { return "overlay-" + std::string(overlay.name); }
 
 std::string file_name(const std::string& path) { return fs::path(path).filename().string(); }
 
@@ -43,9 +42,8 @@ void App::show_panels_as_remembered() {
     };
     m_show_synthesis = shown(kSynthesisPanel, m_show_synthesis);
     OverlayOptions& overlays = m_viewport.overlay_options();
-    overlays.trails = shown(kTrailsOverlay, overlays.trails);
-    overlays.contacts = shown(kContactsOverlay, overlays.contacts);
-    overlays.stride_marks = shown(kStrideMarksOverlay, overlays.stride_marks);
+    for (const OverlaySwitch& overlay : overlay_switches())
+        overlays.*overlay.shown = shown(settings_key(overlay).c_str(), overlays.*overlay.shown);
     if (shown(kHistoryPanel, m_history.visible()) != m_history.visible()) m_history.toggle();
 }
 
@@ -54,9 +52,8 @@ Status App::save_settings_now(const WindowPlacement& window) {
     m_settings.panels[kHistoryPanel] = m_history.visible();
     m_settings.panels[kSynthesisPanel] = m_show_synthesis;
     const OverlayOptions& overlays = m_viewport.overlay_options();
-    m_settings.panels[kTrailsOverlay] = overlays.trails;
-    m_settings.panels[kContactsOverlay] = overlays.contacts;
-    m_settings.panels[kStrideMarksOverlay] = overlays.stride_marks;
+    for (const OverlaySwitch& overlay : overlay_switches())
+        m_settings.panels[settings_key(overlay)] = overlays.*overlay.shown;
     if (m_settings_path.empty()) return Ok{};
     return save_settings(m_settings, m_settings_path);
 }
@@ -192,11 +189,10 @@ void App::run_menu_choice(const MenuChoice& choice) {
 
 std::vector<ViewToggle> App::view_toggles() {
     OverlayOptions& overlays = m_viewport.overlay_options();
-    return {{"Synthesis", nullptr, &m_show_synthesis},
-            {"Plots", nullptr, &m_show_plots},
-            {"Bone trails", nullptr, &overlays.trails},
-            {"Foot contacts", nullptr, &overlays.contacts},
-            {"Stride marks", nullptr, &overlays.stride_marks}};
+    std::vector<ViewToggle> toggles{{"Synthesis", nullptr, &m_show_synthesis}, {"Plots", nullptr, &m_show_plots}};
+    for (const OverlaySwitch& overlay : overlay_switches())
+        toggles.push_back({overlay.label.data(), nullptr, &(overlays.*overlay.shown)});
+    return toggles;
 }
 
 void App::files_gui() {

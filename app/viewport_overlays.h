@@ -15,13 +15,6 @@
 
 namespace motex::app {
 
-// Which overlays the viewport draws: view settings, not document edits (no undo).
-struct OverlayOptions {
-    bool trails = true;
-    bool contacts = true;
-    bool stride_marks = true;
-};
-
 // Overlay colours, sRGB: none is the bones' orange or the preview's green, and the stride
 // marks take the timeline ruler's colours (app/stride_ruler.cpp).
 namespace overlay_colors {

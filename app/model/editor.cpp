@@ -13,14 +13,17 @@ namespace motex::app {
 namespace {
 
 // Frame count of `motion` as a check on marks and trims of a clip in a project.
-std::string check_clip_edits(const ClipState& clip, int frames) {
+// The error names the project file and the clip.
+Status check_clip_edits(const ClipState& clip, int frames, const std::string& file) {
     const std::string last = std::to_string(frames - 1);
+    const std::string of_clip = " (clip " + clip.path + ")";
     for (const int mark : clip.marks)
-        if (mark >= frames) return "expected marks between 0 and " + last + ", got " + std::to_string(mark);
+        if (mark >= frames)
+            return make_error(file, "expected marks between 0 and " + last + ", got " + std::to_string(mark) + of_clip);
     if (clip.trim_first >= frames || clip.trim_last >= frames)
-        return "expected a trim inside frames 0 to " + last + ", got " + std::to_string(clip.trim_first) + ".." +
-               std::to_string(clip.trim_last);
-    return "";
+        return make_error(file, "expected a trim inside frames 0 to " + last + ", got " +
+                                    std::to_string(clip.trim_first) + ".." + std::to_string(clip.trim_last) + of_clip);
+    return Ok{};
 }
 
 }  // namespace
@@ -167,8 +170,7 @@ Status Editor::adopt(const ProjectFile& project, const std::string& file) {
     for (const ClipState& clip : project.state.clips) {
         Result<std::shared_ptr<const Motion>> motion = load_clip(clip.path);
         if (!motion) return make_error(file, "expected the project's clips to load: " + motion.error().to_string());
-        if (std::string problem = check_clip_edits(clip, (*motion)->frame_count()); !problem.empty())
-            return make_error(file, problem + " (clip " + clip.path + ")");
+        if (Status edits = check_clip_edits(clip, (*motion)->frame_count(), file); !edits) return edits;
         loaded[clip.path] = *motion;
     }
     m_clips = std::move(loaded);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "app/model/viewport_overlays.h"
 #include "core/io/motion_file.h"
 #include "core/io/text_scanner.h"
 #include "core/synth/settings.h"
+#include "core/words.h"
 
 namespace motex::app {
 
@@ -293,11 +295,9 @@ constexpr size_t kMaxDropPaths = 64;
 
 // "method, frames, ... or cleanup": the names `set` takes, from core's parameter table.
 std::string parameter_names() {
-    const std::vector<Parameter>& parameters = synthesis_parameters();
-    std::string out;
-    for (size_t i = 0; i < parameters.size(); ++i)
-        out += (i == 0 ? "" : i + 1 == parameters.size() ? " or " : ", ") + std::string(parameters[i].name);
-    return out;
+    std::vector<std::string_view> names;
+    for (const Parameter& parameter : synthesis_parameters()) names.push_back(parameter.name);
+    return or_list(names);
 }
 
 std::vector<ScriptCommand> make_script_commands() {
@@ -329,8 +329,8 @@ std::vector<ScriptCommand> make_script_commands() {
         {"frame", "N", "shows frame N", 1, 1, run_frame},
         {"screenshot", "PATH [--frame N]", "writes the window to a PNG, showing frame N when given", 1, 3,
          run_screenshot},
-        {"set-view", "trails|contacts|stride-marks on|off",
-         "shows or hides a viewport overlay (a view setting, no undo)", 2, 2, run_set_view},
+        {"set-view", overlay_switch_usage() + " on|off", "shows or hides a viewport overlay (a view setting, no undo)",
+         2, 2, run_set_view},
         {"synthesize", "", "synthesizes from the current clip and settings and waits for the result", 0, 0,
          run_synthesize},
         {"export-synthesis", "PATH", "writes the last synthesized walk (.bvh, .gltf, .glb)", 1, 1,

@@ -5,6 +5,7 @@
 
 #include "core/analysis/contacts.h"
 #include "core/root_motion.h"
+#include "core/words.h"
 
 namespace motex::app {
 
@@ -142,6 +143,31 @@ float trail_fade(int sample, int frame, double fps, double before_s, double afte
     const double x = std::abs(dt) / reach;
     if (x >= 1.0) return 0.0f;
     return float((1.0 - x) * (1.0 - x));  // quick fade: the recent past reads clearly, the rest is a hint
+}
+
+const std::vector<OverlaySwitch>& overlay_switches() {
+    static const std::vector<OverlaySwitch> switches{{"trails", "Bone trails", &OverlayOptions::trails},
+                                                     {"contacts", "Foot contacts", &OverlayOptions::contacts},
+                                                     {"stride-marks", "Stride marks", &OverlayOptions::stride_marks}};
+    return switches;
+}
+
+const OverlaySwitch* find_overlay_switch(std::string_view name) {
+    for (const OverlaySwitch& s : overlay_switches())
+        if (s.name == name) return &s;
+    return nullptr;
+}
+
+std::string overlay_switch_usage() {
+    std::string names;
+    for (const OverlaySwitch& s : overlay_switches()) names += (names.empty() ? "" : "|") + std::string(s.name);
+    return names;
+}
+
+std::string overlay_switch_choices() {
+    std::vector<std::string_view> names;
+    for (const OverlaySwitch& s : overlay_switches()) names.push_back(s.name);
+    return or_list(names);
 }
 
 }  // namespace motex::app

@@ -5,6 +5,7 @@
 // are in the motion's own units and axes; the viewer maps them to its render world.
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/analysis/feet.h"
@@ -12,6 +13,28 @@
 #include "core/motion.h"
 
 namespace motex::app {
+
+// Which overlays the viewport draws: view settings, not document edits (no undo).
+struct OverlayOptions {
+    bool trails = true;
+    bool contacts = true;
+    bool stride_marks = true;
+};
+
+// One overlay that can be shown or hidden: by name in the script's set-view and the settings
+// file ("overlay-" + name), by label in the View menu.
+struct OverlaySwitch {
+    std::string_view name;   // "stride-marks"
+    std::string_view label;  // "Stride marks"
+    bool OverlayOptions::*shown;
+};
+const std::vector<OverlaySwitch>& overlay_switches();
+// The switch called `name`; null when there is none.
+const OverlaySwitch* find_overlay_switch(std::string_view name);
+// The names as a usage spells them: "trails|contacts|stride-marks".
+std::string overlay_switch_usage();
+// ... and as an error does: "trails, contacts or stride-marks".
+std::string overlay_switch_choices();
 
 enum class FootSide : unsigned char { Left, Right };
 

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/io/text_scanner.h"
+#include "core/words.h"
 
 namespace motex {
 
@@ -139,12 +140,7 @@ std::string with_unit(const std::string& text, const Parameter& p) {
     return p.unit.empty() ? text : text + " " + std::string(p.unit);
 }
 
-std::string choices_text(const Parameter& p) {
-    std::string text;
-    for (std::size_t i = 0; i < p.choices.size(); ++i)
-        text += (i == 0 ? "" : i + 1 == p.choices.size() ? " or " : ", ") + std::string(p.choices[i]);
-    return text;
-}
+std::string choices_text(const Parameter& p) { return or_list(p.choices); }
 
 // "expected frames between 1 and 200000": what set_parameter and validate say before ", got ...".
 std::string expectation(const Parameter& p) {

@@ -2,6 +2,9 @@
 // pipelines that run unattended over thousands of clips. A clip that fails is reported and
 // the batch goes on. Each clip's motion, result and metrics live only while it is processed,
 // so memory stays flat however many clips there are (the CSV shows VmRSS after each clip).
+// Past one machine: --shard K/N takes one share of the clips (batch_shard.h says how), writing
+// exactly the outputs the whole batch would; --resume skips outputs already written, which are
+// complete because every output is written to a temporary file and renamed into place.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include <set>
 #include <thread>
 
+#include "app/cli/batch_shard.h"
 #include "app/cli/commands.h"
 #include "app/cli/parameter_flags.h"
 #include "app/cli/progress.h"
@@ -45,13 +49,16 @@ struct BatchOptions {
     std::string format = "bvh";
     std::string report_csv;
     int jobs = 1;
+    std::string shard_text;  // --shard K/N, empty for the whole batch
+    bool resume = false;
 };
 
 // One clip's outcome: a CSV row.
 struct ClipRow {
     std::string file;
-    std::string output;  // empty when the clip failed
-    std::string error;   // empty when it succeeded
+    std::string output;    // empty when the clip failed
+    std::string error;     // empty when it succeeded
+    bool skipped = false;  // --resume found its output already written
     int frames_in = 0;
     int frames_out = 0;
     std::optional<double> skate_input, skate_before, skate_after, coverage;
@@ -96,8 +103,10 @@ bool is_clip_file(const fs::path& path) {
     return ext == ".bvh" || ext == ".amc" || ext == ".gltf" || ext == ".glb";
 }
 
-// Every clip under the inputs: a folder gives its clip files (recursively, sorted), a file is
-// taken as given (its load says if it is not a motion). A missing input is kept, to fail.
+// Every clip under the inputs, sorted by path (bytes, not the locale) and each once: a folder
+// gives its clip files (recursively), a file is taken as given (its load says if it is not a
+// motion). A missing input is kept, to fail. Sorting makes the outputs' names (and so the
+// shards) the same whatever order a shell's glob gave the files in.
 std::vector<std::string> collect_clips(const std::vector<std::string>& inputs) {
     std::vector<std::string> clips;
     for (const std::string& input : inputs) {
@@ -106,14 +115,13 @@ std::vector<std::string> collect_clips(const std::vector<std::string>& inputs) {
             clips.push_back(input);
             continue;
         }
-        std::vector<std::string> found;
         const auto options =
             fs::directory_options::follow_directory_symlink | fs::directory_options::skip_permission_denied;
         for (fs::recursive_directory_iterator it(input, options, ec), end; !ec && it != end; it.increment(ec))
-            if (it->is_regular_file(ec) && is_clip_file(it->path())) found.push_back(it->path().string());
-        std::sort(found.begin(), found.end());
-        clips.insert(clips.end(), found.begin(), found.end());
+            if (it->is_regular_file(ec) && is_clip_file(it->path())) clips.push_back(it->path().string());
     }
+    std::sort(clips.begin(), clips.end());
+    clips.erase(std::unique(clips.begin(), clips.end()), clips.end());
     return clips;
 }
 
@@ -128,6 +136,31 @@ std::vector<std::string> output_paths(const std::vector<std::string>& clips, con
         outputs.push_back((fs::path(options.out_dir) / (name + "." + options.format)).string());
     }
     return outputs;
+}
+
+// One clip to synthesize and where its output goes.
+struct BatchItem {
+    std::string clip;
+    std::string output;
+};
+
+// The clips of shard K of N, each with the output the whole batch gives it: names are chosen
+// over every clip first, so a shard writes the same names the unsharded batch does.
+std::vector<BatchItem> shard_items(const std::vector<std::string>& clips, const BatchOptions& options,
+                                   const Shard& shard) {
+    const std::vector<std::string> outputs = output_paths(clips, options);
+    std::vector<BatchItem> items;
+    for (std::size_t i = 0; i < clips.size(); ++i)
+        if (shard_of(fs::path(outputs[i]).stem().string(), shard.count) == shard.index)
+            items.push_back({clips[i], outputs[i]});
+    return items;
+}
+
+// An output that exists is complete (written to a temporary file, then renamed); an empty one
+// was not written by motex, so it is done again.
+bool already_written(const std::string& output) {
+    std::error_code ec;
+    return fs::is_regular_file(output, ec) && fs::file_size(output, ec) > 0 && !ec;
 }
 
 // ---- one clip ----------------------------------------------------------------------
@@ -165,6 +198,11 @@ Status synthesize_clip(const BatchOptions& options, const std::string& file, con
 ClipRow process_clip(const BatchOptions& options, const std::string& file, const std::string& output) {
     ClipRow row;
     row.file = file;
+    if (options.resume && already_written(output)) {
+        row.output = output;
+        row.skipped = true;
+        return row;
+    }
     const auto start = std::chrono::steady_clock::now();
     if (Status done = synthesize_clip(options, file, output, row); !done) {
         Error error = done.error();
@@ -196,7 +234,13 @@ constexpr const char* kCsvHeader =
     "file,status,frames_in,frames_out,method,skate_input,skate_before,skate_after,coverage,ms,rss_mb,peak_rss_mb,"
     "output,error\n";
 
+// A skipped clip was not loaded or measured here: only its file, status and output.
+std::string skipped_csv_row(const ClipRow& row, const std::string& method) {
+    return fmt::format("{},skipped,,,{},,,,,,,,{},\n", csv_field(row.file), method, csv_field(row.output));
+}
+
 std::string csv_row(const ClipRow& row, const std::string& method) {
+    if (row.skipped) return skipped_csv_row(row, method);
     return fmt::format("{},{},{},{},{},{},{},{},{},{:.1f},{:.1f},{:.1f},{},{}\n", csv_field(row.file),
                        row.error.empty() ? "ok" : "error", row.frames_in, row.frames_out, method,
                        csv_number(row.skate_input, 4), csv_number(row.skate_before, 4), csv_number(row.skate_after, 4),
@@ -209,6 +253,10 @@ void print_row(const ClipRow& row) {
         std::fprintf(stderr, "%s\n", row.error.c_str());
         return;
     }
+    if (row.skipped) {
+        fmt::print("skipped {}: already written (--resume)\n", row.output);
+        return;
+    }
     fmt::print("wrote {}: {} frames from {} ({} frames) in {:.0f} ms, RSS {:.1f} MB (peak {:.1f})\n", row.output,
                row.frames_out, row.file, row.frames_in, row.ms, row.rss_mb, row.peak_rss_mb);
 }
@@ -216,27 +264,26 @@ void print_row(const ClipRow& row) {
 // ---- the batch ---------------------------------------------------------------------
 
 // Runs the clips on `jobs` threads; rows are printed and kept in input order as they finish.
-std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<std::string>& clips,
-                                 const std::vector<std::string>& outputs) {
-    std::vector<std::optional<ClipRow>> rows(clips.size());
+std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<BatchItem>& items) {
+    std::vector<std::optional<ClipRow>> rows(items.size());
     std::mutex mutex;
     std::size_t next_to_print = 0;
     std::atomic<std::size_t> next_to_take{0};
     ProgressLine clips_done;
     std::size_t finished = 0;
     const auto work = [&]() {
-        for (std::size_t i = next_to_take++; i < clips.size(); i = next_to_take++) {
-            ClipRow row = process_clip(options, clips[i], outputs[i]);
+        for (std::size_t i = next_to_take++; i < items.size(); i = next_to_take++) {
+            ClipRow row = process_clip(options, items[i].clip, items[i].output);
             const std::lock_guard<std::mutex> lock(mutex);
             rows[i] = std::move(row);
             ++finished;
             clips_done.clear();
             for (; next_to_print < rows.size() && rows[next_to_print]; ++next_to_print) print_row(*rows[next_to_print]);
             std::fflush(stdout);
-            if (options.jobs > 1) clips_done.show(fmt::format("  batch: {} of {} clips done", finished, clips.size()));
+            if (options.jobs > 1) clips_done.show(fmt::format("  batch: {} of {} clips done", finished, items.size()));
         }
     };
-    const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(clips.size(), 1)));
+    const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(items.size(), 1)));
     if (threads <= 1) {
         work();
     } else {
@@ -249,9 +296,36 @@ std::vector<ClipRow> process_all(const BatchOptions& options, const std::vector<
     return out;
 }
 
+// "batch: 4 clip(s), 3 ok, 1 failed[, 2 skipped (already written)]; RSS ...": the RSS figures
+// are over the clips synthesized here.
+void print_summary(const std::vector<ClipRow>& rows, bool resume) {
+    int ok = 0, failed = 0, skipped = 0;
+    std::vector<const ClipRow*> measured;
+    for (const ClipRow& row : rows) {
+        skipped += row.skipped ? 1 : 0;
+        failed += row.error.empty() ? 0 : 1;
+        ok += !row.skipped && row.error.empty() ? 1 : 0;
+        if (!row.skipped) measured.push_back(&row);
+    }
+    std::string line = fmt::format("batch: {} clip(s), {} ok, {} failed", rows.size(), ok, failed);
+    if (resume) line += fmt::format(", {} skipped (already written)", skipped);
+    if (!measured.empty()) {
+        double peak = 0.0;
+        for (const ClipRow* row : measured) peak = std::max(peak, row->peak_rss_mb);
+        line += fmt::format("; RSS after the first clip {:.1f} MB, after the last {:.1f} MB, peak {:.1f} MB",
+                            measured.front()->rss_mb, measured.back()->rss_mb, peak);
+    }
+    fmt::print("{}\n", line);
+}
+
 int run_batch(BatchOptions options) {
     if (Status set = options.parameters.apply(options.settings); !set) {
         std::fprintf(stderr, "motex-cli batch: error: %s\n", set.error().message.c_str());
+        return kExitBadUsage;
+    }
+    Result<Shard> shard = options.shard_text.empty() ? Result<Shard>(Shard{}) : parse_shard(options.shard_text);
+    if (!shard) {
+        std::fprintf(stderr, "motex-cli batch: error: %s\n", shard.error().message.c_str());
         return kExitBadUsage;
     }
     const std::vector<std::string> clips = collect_clips(options.inputs);
@@ -265,20 +339,18 @@ int run_batch(BatchOptions options) {
     if (!fs::is_directory(options.out_dir, ec))
         return report(make_error(options.out_dir, "expected a folder for the outputs (--out-dir), cannot create it"));
 
-    const std::vector<ClipRow> rows = process_all(options, clips, output_paths(clips, options));
+    const std::vector<BatchItem> items = shard_items(clips, options, *shard);
+    if (shard->count > 1)
+        fmt::print("batch: shard {}/{} takes {} of the {} clip(s)\n", shard->index, shard->count, items.size(),
+                   clips.size());
+    const std::vector<ClipRow> rows = process_all(options, items);
     std::string csv = kCsvHeader;
     int failed = 0;
-    double first_rss = 0.0, peak = 0.0;
     for (const ClipRow& row : rows) {
         csv += csv_row(row, method_name(options.settings.method));
         failed += row.error.empty() ? 0 : 1;
-        if (first_rss == 0.0) first_rss = row.rss_mb;
-        peak = std::max(peak, row.peak_rss_mb);
     }
-    fmt::print(
-        "batch: {} clip(s), {} ok, {} failed; RSS after the first clip {:.1f} MB, after the last {:.1f} MB, "
-        "peak {:.1f} MB\n",
-        rows.size(), rows.size() - static_cast<std::size_t>(failed), failed, first_rss, rows.back().rss_mb, peak);
+    print_summary(rows, options.resume);
     if (!options.report_csv.empty()) {
         if (Status saved = write_file_atomic(options.report_csv, csv); !saved) return report(saved.error());
         fmt::print("wrote {}\n", options.report_csv);
@@ -312,6 +384,11 @@ Command add_batch_command(CLI::App& app) {
     command->add_option("--report-csv", o.report_csv,
                         "CSV, one line per clip: frames, skate, coverage, ms, VmRSS and peak RSS after it, error");
     command->add_option("--jobs", o.jobs, "Clips synthesized at once (default 1)")->check(CLI::Range(1, 64));
+    command->add_option("--shard", o.shard_text,
+                        "K/N: synthesize only share K of N (1 <= K <= N), chosen by each output's name, so N "
+                        "machines together write exactly the whole batch's outputs");
+    command->add_flag("--resume", o.resume,
+                      "Skip clips whose output is already written (outputs are written whole or not at all)");
     return {command, [options]() { return run_batch(*options); }};
 }
 

@@ -173,3 +173,22 @@ TEST_CASE("batch: bad usage exits 2, no clips exits 1", "[cli][batch][invalid]")
     CHECK(missing.exit_code == 1);
     CHECK(missing.err.find(dir + "/missing.bvh") != std::string::npos);
 }
+
+TEST_CASE("batch takes its inputs in path order and each once, whatever order they are given in", "[cli][batch]") {
+    const std::string dir = scratch_dir("cli-batch-order");
+    link(mocap("cmu-bvh/motion-viewer/07_05.bvh"), dir + "/clips/a.bvh");
+    link(mocap("cmu-bvh/motion-viewer/07_03.bvh"), dir + "/clips/b.bvh");
+    const std::string a = shell_quote(dir + "/clips/a.bvh"), b = shell_quote(dir + "/clips/b.bvh");
+    const std::string csv = dir + "/report.csv";
+    // As an unsorted glob, or a list with a clip twice, would give them.
+    const CommandResult r = run_cli("batch " + b + " " + a + " " + b + " --method patch --frames 120 --out-dir " +
+                                    shell_quote(dir + "/out") + " --report-csv " + shell_quote(csv));
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("batch: 2 clip(s), 2 ok, 0 failed") != std::string::npos);
+    const std::vector<std::string> rows = lines_of(read_file(csv));
+    REQUIRE(rows.size() == 3);
+    CHECK(fields_of(rows[1]).at(0) == dir + "/clips/a.bvh");
+    CHECK(fields_of(rows[2]).at(0) == dir + "/clips/b.bvh");
+    CHECK_FALSE(fs::exists(dir + "/out/b-2.bvh"));
+}

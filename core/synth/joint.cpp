@@ -1,6 +1,7 @@
 #include "core/synth/joint.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -93,8 +94,36 @@ std::vector<std::vector<int>> columns_of(const std::vector<JointUnit>& units) {
     return columns;
 }
 
+// Every pair distance's bound lies this much below the definition's double: far above the
+// rounding of the bound's arithmetic and of the definition's (about 1e-13 relative).
+constexpr double kLowerBoundShare = 1.0 - 1e-9;
+// The definition's distances are at most this many times their bounds: the bound's series
+// stops with a tail under 1e-5 of its sum (kAsinSquared below), the rest is rounding.
+constexpr double kUpperOverLower = 1.0 + 1.2e-5;
+// asin(r)^2 = sum_m c_m x^m, x = r^2, c_m = 4^m / (2 m^2 C(2m, m)): all positive and
+// decreasing, so the first 12 terms are below it and the tail is under c_13 x^13 / (1 - x),
+// for x <= 1/2 at most 1e-5 of the sum.
+constexpr int kAsinSquaredTerms = 12;
+constexpr std::array<double, kAsinSquaredTerms> asin_squared_coefficients() {
+    std::array<double, kAsinSquaredTerms> c{};
+    double central = 1.0;  // C(2m, m)
+    for (int m = 1; m <= kAsinSquaredTerms; ++m) {
+        central = central * (2.0 * m) * (2.0 * m - 1.0) / (static_cast<double>(m) * m);
+        double power = 1.0;
+        for (int i = 0; i < m; ++i) power *= 4.0;
+        c[static_cast<std::size_t>(m - 1)] = power / (2.0 * m * m * central);
+    }
+    return c;
+}
+constexpr std::array<double, kAsinSquaredTerms> kAsinSquared = asin_squared_coefficients();
+
 // The joint distance: per unit, the Gaussian-weighted window sum of its per-sample distances
-// (unit_distance), combined across units by the unit weights.
+// (unit_distance), combined across units by the unit weights. The definition computes every
+// pair distance of every output frame to every input row (one atan2 each for a rotation) and
+// every window sum; the search computes instead, per frame, lower bounds of all distances
+// (the geodesic angle by a series below it, no atan2) and the definition's exact doubles only
+// for the candidates whose bound is within (1 + epsilon) of an exact distance, which holds
+// every pick: the picks are the definition's, bit for bit.
 class JointDistance final : public SampleDistance {
 public:
     JointDistance(const SampleSearch& search, const std::vector<Texture>& inputs, const Skeleton& skeleton,
@@ -112,27 +141,25 @@ public:
         make_rotations();
         make_weights(inputs);
         m_weights_transposed = m_weights.transpose();
+        make_neighbour_lists();
         m_out_source.resize(params.frames, m_unit_count);  // each row is written before it is read
-        m_pair_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(m_in.row_count(), m_unit_count));
-        m_unit_windows.resize(m_candidates.count(), m_unit_count);
-        m_distances.resize(m_candidates.count(), m_unit_count);
+        const int rows = m_in.row_count(), candidates = m_candidates.count();
+        m_lower_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(rows, m_unit_count));
+        m_lower_frame.assign(static_cast<std::size_t>(m_n), -1);
+        m_exact_ring.assign(static_cast<std::size_t>(m_n), Eigen::MatrixXd(m_unit_count, rows));
+        m_exact_stamp.assign(static_cast<std::size_t>(m_n), std::vector<int>(static_cast<std::size_t>(rows), -1));
+        m_lower_windows.resize(candidates, m_unit_count);
+        m_lower.resize(candidates, m_unit_count);
+        m_windows.resize(m_unit_count, candidates);
+        m_window_stamp.assign(static_cast<std::size_t>(candidates), -1);
+        m_exact.resize(m_unit_count, candidates);
+        m_exact_stamp_of.setConstant(m_unit_count, candidates, -1);
     }
 
     void find_picks(const SearchFrame& frame, FramePicks& picks) override {
-        window_distances(frame.t);
-        const int candidates = m_candidates.count();
-        for (int u = 0; u < m_unit_count; ++u) {
-            const auto [ban_begin, ban_end] = frame.banned[u];
-            const double* d = m_distances.col(u).data();
-            double best = std::numeric_limits<double>::infinity();
-            for (int k = 0; k < candidates; ++k)
-                if ((k < ban_begin || k >= ban_end) && d[k] < best) best = d[k];
-            const double threshold = (1.0 + m_params.epsilon) * best;
-            std::vector<int>& of = picks.of[u];
-            of.clear();
-            for (int k = 0; k < candidates; ++k)
-                if ((k < ban_begin || k >= ban_end) && d[k] <= threshold) of.push_back(k);
-        }
+        m_t = frame.t;
+        lower_bounds();
+        for (int u = 0; u < m_unit_count; ++u) unit_picks(u, frame.banned[u], picks.of[u]);
     }
 
     void copy_seed_frame(TextureMatrix& values, int t, int row) override {
@@ -157,8 +184,6 @@ public:
         for (int c : unit.columns) values(t, c) = m_angles[m_columns[c].motion_column - joint.first_column];
     }
 
-    void frame_written(int t) override { record_pairs(t); }
-
     void describe(std::vector<std::string>& notes) const {
         notes.push_back(
             "joint: n=" + std::to_string(m_n) + ", " + std::to_string(m_unit_count) + " units, " +
@@ -167,20 +192,27 @@ public:
     }
 
 private:
-    // The quaternions of the rotation units for every stacked row, and each unit's spread.
+    // The quaternions of the rotation units for every stacked row (also as columns w, x, y, z
+    // for the bounds), and each unit's spread.
     void make_rotations() {
         const int rows = m_in.row_count();
         std::vector<double> frame(static_cast<std::size_t>(m_skeleton.channel_count()), 0.0);
         m_quats.assign(static_cast<std::size_t>(m_unit_count), std::vector<Quat>());
+        m_quat_columns.assign(static_cast<std::size_t>(m_unit_count), Eigen::MatrixX4d());
         for (int u = 0; u < m_unit_count; ++u)
-            if (m_units[u].rotation) m_quats[u].resize(static_cast<std::size_t>(rows));
+            if (m_units[u].rotation) {
+                m_quats[u].resize(static_cast<std::size_t>(rows));
+                m_quat_columns[u].resize(rows, 4);
+            }
         for (int r = 0; r < rows; ++r) {
             for (int c = 0; c < static_cast<int>(m_columns.size()); ++c)
                 if (m_columns[c].motion_column >= 0) frame[m_columns[c].motion_column] = m_in.raw(r, c);
             for (int u = 0; u < m_unit_count; ++u)
-                if (m_units[u].rotation)
-                    m_quats[u][r] =
-                        glm::normalize(local_transform(m_skeleton.joints[m_units[u].joint], frame).rotation);
+                if (m_units[u].rotation) {
+                    const Quat q = glm::normalize(local_transform(m_skeleton.joints[m_units[u].joint], frame).rotation);
+                    m_quats[u][r] = q;
+                    m_quat_columns[u].row(r) << q.w, q.x, q.y, q.z;
+                }
         }
         // Each unit's spread, so that its distances are in units of its own variation.
         m_spread.resize(m_unit_count);
@@ -208,8 +240,17 @@ private:
         m_weights = keep_top_k(joint_rv_coefficients(inputs, m_skeleton, m_units), m_params.top_k);
     }
 
-    // Distance of unit u between input rows a and b.
-    double unit_distance(int u, int a, int b) const {
+    // Per unit its weighted units, increasing: the product's terms that are not exactly 0.
+    void make_neighbour_lists() {
+        m_neighbours.assign(static_cast<std::size_t>(m_unit_count), {});
+        for (int u = 0; u < m_unit_count; ++u)
+            for (int v = 0; v < m_unit_count; ++v)
+                if (m_weights(u, v) != 0.0) m_neighbours[u].push_back(v);
+    }
+
+    // Distance of unit u between input rows a and b: the definition. Not inlined, so that every
+    // caller gets the doubles of one compiled copy.
+    [[gnu::noinline]] double unit_distance(int u, int a, int b) const {
         const JointUnit& unit = m_units[u];
         if (unit.rotation) {
             const double angle = geodesic_angle(m_quats[u][a], m_quats[u][b]);
@@ -220,26 +261,152 @@ private:
         return sum / m_spread(u);
     }
 
-    // Distances of output frame t's samples (copies of input rows) to every input row,
-    // kept for the n frames that look back at it.
-    void record_pairs(int t) {
-        Eigen::MatrixXd& pairs = m_pair_ring[static_cast<std::size_t>(t % m_n)];
-        for (int u = 0; u < m_unit_count; ++u) {
-            const int source = m_out_source(t, u);
-            for (Eigen::Index r = 0; r < pairs.rows(); ++r) pairs(r, u) = unit_distance(u, source, static_cast<int>(r));
+    // A lower bound of unit_distance(u, source, r) for every input row r into `out`. For a
+    // rotation the angle is 2 atan2(|d|, |s|) = 2 asin(rho), rho^2 = |d|^2 / (|d|^2 + |s|^2)
+    // (d, s the difference and sum of the sign-aligned quaternions), and asin^2 is its Taylor
+    // series (kAsinSquared; rho^2 <= 1/2 by the sign alignment).
+    void lower_pair_distances(int u, int source, double* out) const {
+        const int rows = m_in.row_count();
+        const double scale = kLowerBoundShare / m_spread(u);
+        if (!m_units[u].rotation) {
+            std::fill(out, out + rows, 0.0);
+            for (int c : m_units[u].columns) {
+                const double* z = m_in.z.col(c).data();
+                const double a = z[source];
+                for (int r = 0; r < rows; ++r) out[r] += (a - z[r]) * (a - z[r]);
+            }
+            for (int r = 0; r < rows; ++r) out[r] *= scale;
+            return;
+        }
+        const Eigen::MatrixX4d& q = m_quat_columns[u];
+        const double* qw = q.col(0).data();
+        const double* qx = q.col(1).data();
+        const double* qy = q.col(2).data();
+        const double* qz = q.col(3).data();
+        const double aw = qw[source], ax = qx[source], ay = qy[source], az = qz[source];
+        for (int r = 0; r < rows; ++r) {
+            const double dot = aw * qw[r] + ax * qx[r] + ay * qy[r] + az * qz[r];
+            const double s = dot < 0.0 ? -1.0 : 1.0;
+            const double dw = aw - s * qw[r], dx = ax - s * qx[r], dy = ay - s * qy[r], dz = az - s * qz[r];
+            const double pw = aw + s * qw[r], px = ax + s * qx[r], py = ay + s * qy[r], pz = az + s * qz[r];
+            const double dd = dw * dw + dx * dx + dy * dy + dz * dz;
+            const double ss = pw * pw + px * px + py * py + pz * pz;
+            const double x = dd + ss > 0.0 ? dd / (dd + ss) : 0.0;
+            double series = kAsinSquared.back();
+            for (int m = kAsinSquaredTerms - 2; m >= 0; --m) series = std::fma(series, x, kAsinSquared[m]);
+            series *= x;
+            out[r] = 4.0 * series * scale;
         }
     }
 
-    // Per candidate and unit the window sum over the n frames before t, then weighted across units.
-    void window_distances(int t) {
-        m_unit_windows.setZero();
-        for (int i = 1; i <= m_n; ++i) {
-            const Eigen::MatrixXd& pairs = m_pair_ring[static_cast<std::size_t>((t - i) % m_n)];
-            for (const CandidateSegment& s : m_candidates.segments)
-                m_unit_windows.middleRows(s.first_candidate, s.length) +=
-                    m_lag_weights[i - 1] * pairs.middleRows(s.first_row - i, s.length);
+    // The lower-bound pairs of output frame `frame` (its ring slot, computed once).
+    const Eigen::MatrixXd& lower_pairs(int frame) {
+        const auto slot = static_cast<std::size_t>(frame % m_n);
+        Eigen::MatrixXd& pairs = m_lower_ring[slot];
+        if (m_lower_frame[slot] != frame) {
+            for (int u = 0; u < m_unit_count; ++u) lower_pair_distances(u, m_out_source(frame, u), pairs.col(u).data());
+            m_lower_frame[slot] = frame;
         }
-        m_distances.noalias() = m_unit_windows * m_weights_transposed;
+        return pairs;
+    }
+
+    // Lower bounds of every candidate's distance per unit this frame: the window sums of the
+    // pair bounds, weighted across units (all terms >= 0, so each sum stays below the
+    // definition's, the rounding inside the bounds' margin).
+    void lower_bounds() {
+        m_lower_windows.setZero();
+        for (int i = 1; i <= m_n; ++i) {
+            const Eigen::MatrixXd& pairs = lower_pairs(m_t - i);
+            const double g = m_lag_weights[i - 1];
+            for (int u = 0; u < m_unit_count; ++u) {
+                double* windows = m_lower_windows.col(u).data();
+                const double* column = pairs.col(u).data();
+                for (const CandidateSegment& s : m_candidates.segments) {
+                    const double* from = column + s.first_row - i;
+                    double* to = windows + s.first_candidate;
+                    for (int j = 0; j < s.length; ++j) to[j] += g * from[j];
+                }
+            }
+        }
+        m_lower.noalias() = m_lower_windows * m_weights_transposed;
+    }
+
+    // The definition's pair distances of output frame t - i's units to input row r (one per
+    // unit), computed once and kept for the n frames that look back at them.
+    const double* exact_pairs(int i, int r) {
+        const int frame = m_t - i;
+        const auto slot = static_cast<std::size_t>(frame % m_n);
+        double* pairs = m_exact_ring[slot].col(r).data();
+        int& stamp = m_exact_stamp[slot][static_cast<std::size_t>(r)];
+        if (stamp != frame) {
+            for (int v = 0; v < m_unit_count; ++v) pairs[v] = unit_distance(v, m_out_source(frame, v), r);
+            stamp = frame;
+        }
+        return pairs;
+    }
+
+    // Every unit's window sum before candidate k as the definition sums it (lag 1 first, one
+    // multiply-add each, from 0).
+    const double* exact_windows(int k) {
+        double* sums = m_windows.col(k).data();
+        if (m_window_stamp[static_cast<std::size_t>(k)] == m_t) return sums;
+        const int row = m_candidates.row[static_cast<std::size_t>(k)];
+        std::fill(sums, sums + m_unit_count, 0.0);
+        for (int i = 1; i <= m_n; ++i) {
+            const double g = m_lag_weights[i - 1];
+            const double* pairs = exact_pairs(i, row - i);
+            for (int v = 0; v < m_unit_count; ++v) sums[v] = std::fma(g, pairs[v], sums[v]);
+        }
+        m_window_stamp[static_cast<std::size_t>(k)] = m_t;
+        return sums;
+    }
+
+    // Unit u's distance at candidate k as the definition's product sums it (over the units in
+    // order, one multiply-add each, from 0; the zero weights add exactly 0).
+    double exact_distance(int u, int k) {
+        if (m_exact_stamp_of(u, k) == m_t) return m_exact(u, k);
+        const double* windows = exact_windows(k);
+        double sum = 0.0;
+        for (int v : m_neighbours[u]) sum = std::fma(windows[v], m_weights_transposed(v, u), sum);
+        m_exact_stamp_of(u, k) = m_t;
+        return m_exact(u, k) = sum;
+    }
+
+    // The candidates within (1 + epsilon) of unit u's best allowed, by the definition. Every
+    // distance D lies in [L, kUpperOverLower L] (L its bound), so the best in [Lmin,
+    // kUpperOverLower Lmin]: a candidate whose D is surely below (1 + epsilon) Lmin is a pick,
+    // one whose L is above (1 + epsilon) times the best's upper bound is none. Only the rest
+    // (a band of a few 1e-5 at the threshold, usually empty) needs the definition's doubles,
+    // and then the best's too.
+    void unit_picks(int u, std::pair<int, int> banned, std::vector<int>& picks) {
+        const auto [ban_begin, ban_end] = banned;
+        const auto allowed = [&](int k) { return k < ban_begin || k >= ban_end; };
+        const double* lower = m_lower.col(u).data();
+        const int candidates = m_candidates.count();
+        double lowest = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < candidates; ++k)
+            if (allowed(k)) lowest = std::min(lowest, lower[k]);
+        const double rounding = 1e-12;  // of the threshold's own product, many times over
+        const double surely_in = (1.0 + m_params.epsilon) * lowest * (1.0 - rounding) / kUpperOverLower;
+        const double surely_out = (1.0 + m_params.epsilon) * lowest * kUpperOverLower * (1.0 + rounding);
+        picks.clear();
+        m_undecided.clear();
+        for (int k = 0; k < candidates; ++k) {
+            if (!allowed(k) || lower[k] > surely_out) continue;
+            if (lower[k] <= surely_in)
+                picks.push_back(k);
+            else
+                m_undecided.push_back(k);
+        }
+        if (m_undecided.empty()) return;
+        double best = std::numeric_limits<double>::infinity();
+        const double best_at_most = lowest * kUpperOverLower * (1.0 + rounding);
+        for (int k = 0; k < candidates; ++k)
+            if (allowed(k) && lower[k] <= best_at_most) best = std::min(best, exact_distance(u, k));
+        const double threshold = (1.0 + m_params.epsilon) * best;
+        for (int k : m_undecided)
+            if (exact_distance(u, k) <= threshold) picks.push_back(k);
+        std::sort(picks.begin(), picks.end());
     }
 
     const StackedInputs& m_in;
@@ -253,13 +420,25 @@ private:
     Eigen::VectorXd m_lag_weights;
     int m_max_run;
     Eigen::MatrixXd m_weights, m_weights_transposed;  // units x units
-    Eigen::MatrixXd m_unit_windows;                   // candidates x units: window sums per unit
-    Eigen::MatrixXd m_distances;                      // candidates x units: weighted across units
+    std::vector<std::vector<int>> m_neighbours;       // per unit: the units it weighs, increasing
     Eigen::VectorXd m_spread;
-    std::vector<std::vector<Quat>> m_quats;    // per rotation unit, per stacked row
-    std::vector<Eigen::MatrixXd> m_pair_ring;  // [t % n]: input rows x units
-    Eigen::MatrixXi m_out_source;              // output frames x units: input row copied
-    std::vector<double> m_hint, m_angles;      // write_sample's scratch: one joint's channels
+    std::vector<std::vector<Quat>> m_quats;        // per rotation unit, per stacked row
+    std::vector<Eigen::MatrixX4d> m_quat_columns;  // the same as rows x (w, x, y, z)
+    Eigen::MatrixXi m_out_source;                  // output frames x units: input row copied
+    int m_t = 0;                                   // the frame being searched
+    // Bounds: per ring slot [frame % n] the lower-bound pairs (input rows x units) of that frame.
+    std::vector<Eigen::MatrixXd> m_lower_ring;
+    std::vector<int> m_lower_frame;            // per slot: the frame its pairs are of, -1: none
+    Eigen::MatrixXd m_lower_windows, m_lower;  // candidates x units: window bounds, weighted bounds
+    // The definition's doubles, computed on demand, each with the frame it is of: pairs per ring
+    // slot (units x input rows), window sums and distances (units x candidates).
+    std::vector<Eigen::MatrixXd> m_exact_ring;
+    std::vector<std::vector<int>> m_exact_stamp;  // per slot, per input row
+    Eigen::MatrixXd m_windows, m_exact;
+    std::vector<int> m_window_stamp;  // per candidate
+    Eigen::MatrixXi m_exact_stamp_of;
+    std::vector<int> m_undecided;          // unit_picks' scratch: candidates its bounds cannot place
+    std::vector<double> m_hint, m_angles;  // write_sample's scratch: one joint's channels
 };
 
 }  // namespace

@@ -265,7 +265,7 @@ private:
     // rotation the angle is 2 atan2(|d|, |s|) = 2 asin(rho), rho^2 = |d|^2 / (|d|^2 + |s|^2)
     // (d, s the difference and sum of the sign-aligned quaternions), and asin^2 is its Taylor
     // series (kAsinSquared; rho^2 <= 1/2 by the sign alignment).
-    void lower_pair_distances(int u, int source, double* out) const {
+    void lower_pair_distances(int u, int source, double* out) {
         const int rows = m_in.row_count();
         const double scale = kLowerBoundShare / m_spread(u);
         if (!m_units[u].rotation) {
@@ -279,24 +279,18 @@ private:
             return;
         }
         const Eigen::MatrixX4d& q = m_quat_columns[u];
-        const double* qw = q.col(0).data();
-        const double* qx = q.col(1).data();
-        const double* qy = q.col(2).data();
-        const double* qz = q.col(3).data();
+        const auto qw = q.col(0).array(), qx = q.col(1).array(), qy = q.col(2).array(), qz = q.col(3).array();
         const double aw = qw[source], ax = qx[source], ay = qy[source], az = qz[source];
-        for (int r = 0; r < rows; ++r) {
-            const double dot = aw * qw[r] + ax * qx[r] + ay * qy[r] + az * qz[r];
-            const double s = dot < 0.0 ? -1.0 : 1.0;
-            const double dw = aw - s * qw[r], dx = ax - s * qx[r], dy = ay - s * qy[r], dz = az - s * qz[r];
-            const double pw = aw + s * qw[r], px = ax + s * qx[r], py = ay + s * qy[r], pz = az + s * qz[r];
-            const double dd = dw * dw + dx * dx + dy * dy + dz * dz;
-            const double ss = pw * pw + px * px + py * py + pz * pz;
-            const double x = dd + ss > 0.0 ? dd / (dd + ss) : 0.0;
-            double series = kAsinSquared.back();
-            for (int m = kAsinSquaredTerms - 2; m >= 0; --m) series = std::fma(series, x, kAsinSquared[m]);
-            series *= x;
-            out[r] = 4.0 * series * scale;
-        }
+        // Eigen's array expressions are vectorized by its intrinsics; GCC's -O2 leaves this loop scalar.
+        m_sign = (aw * qw + ax * qx + ay * qy + az * qz < 0.0).select(-1.0, Eigen::ArrayXd::Ones(rows));
+        m_dd = (aw - m_sign * qw).square() + (ax - m_sign * qx).square() + (ay - m_sign * qy).square() +
+               (az - m_sign * qz).square();
+        m_x = m_dd / (m_dd + (aw + m_sign * qw).square() + (ax + m_sign * qx).square() + (ay + m_sign * qy).square() +
+                      (az + m_sign * qz).square());
+        const auto& c = kAsinSquared;
+        m_dd = c[11] * m_x + c[10];  // the series by Horner's scheme (see asin_squared_coefficients)
+        for (int m = kAsinSquaredTerms - 3; m >= 0; --m) m_dd = m_dd * m_x + c[static_cast<std::size_t>(m)];
+        Eigen::Map<Eigen::ArrayXd>(out, rows) = (4.0 * scale) * m_dd * m_x;
     }
 
     // The lower-bound pairs of output frame `frame` (its ring slot, computed once).
@@ -321,11 +315,9 @@ private:
             for (int u = 0; u < m_unit_count; ++u) {
                 double* windows = m_lower_windows.col(u).data();
                 const double* column = pairs.col(u).data();
-                for (const CandidateSegment& s : m_candidates.segments) {
-                    const double* from = column + s.first_row - i;
-                    double* to = windows + s.first_candidate;
-                    for (int j = 0; j < s.length; ++j) to[j] += g * from[j];
-                }
+                for (const CandidateSegment& s : m_candidates.segments)
+                    Eigen::Map<Eigen::VectorXd>(windows + s.first_candidate, s.length) +=
+                        g * Eigen::Map<const Eigen::VectorXd>(column + s.first_row - i, s.length);
             }
         }
         m_lower.noalias() = m_lower_windows * m_weights_transposed;
@@ -383,9 +375,10 @@ private:
         const auto allowed = [&](int k) { return k < ban_begin || k >= ban_end; };
         const double* lower = m_lower.col(u).data();
         const int candidates = m_candidates.count();
+        const Eigen::Map<const Eigen::VectorXd> bounds(lower, candidates);
         double lowest = std::numeric_limits<double>::infinity();
-        for (int k = 0; k < candidates; ++k)
-            if (allowed(k)) lowest = std::min(lowest, lower[k]);
+        if (ban_begin > 0) lowest = bounds.head(ban_begin).minCoeff();
+        if (ban_end < candidates) lowest = std::min(lowest, bounds.tail(candidates - ban_end).minCoeff());
         const double rounding = 1e-12;  // of the threshold's own product, many times over
         const double surely_in = (1.0 + m_params.epsilon) * lowest * (1.0 - rounding) / kUpperOverLower;
         const double surely_out = (1.0 + m_params.epsilon) * lowest * kUpperOverLower * (1.0 + rounding);
@@ -437,6 +430,7 @@ private:
     Eigen::MatrixXd m_windows, m_exact;
     std::vector<int> m_window_stamp;  // per candidate
     Eigen::MatrixXi m_exact_stamp_of;
+    Eigen::ArrayXd m_sign, m_dd, m_x;      // lower_pair_distances' scratch: per input row
     std::vector<int> m_undecided;          // unit_picks' scratch: candidates its bounds cannot place
     std::vector<double> m_hint, m_angles;  // write_sample's scratch: one joint's channels
 };

@@ -137,7 +137,9 @@ int main(int argc, char** argv) {
         std::printf("  %-30s %10.1f ms wall %10.1f ms CPU\n", "2 threads", t_all.wall, t_all.cpu);
         std::printf("  %-30s %10.1f ms wall %10.1f ms CPU\n\n", "1 thread", t_one.wall, t_one.cpu);
     }
-    std::printf("%-44s %10s\n", "pixel (1 thread), n=20, 1200 output frames", "CPU ms");
+    // Each neighbourhood against all channels in the same run (issue 16: top-k and physical no
+    // slower than all channels), each the best of the repetitions.
+    std::printf("%-44s %10s %14s\n", "pixel (1 thread), n=20, 1200 output frames", "CPU ms", "vs all chans");
     struct Variant {
         const char* name;
         Weighting weighting;
@@ -147,9 +149,12 @@ int main(int argc, char** argv) {
                                 {"correlation top-k 16", Weighting::Correlation, 16},
                                 {"correlation top-k 8", Weighting::Correlation, 8},
                                 {"physical radius 2", Weighting::Physical, 0}};
+    double all_channels_ms = 0.0;
     for (const Variant& v : variants) {
         const PixelParams p = pixel_params_for(v.weighting, v.top_k, 1200);
-        std::printf("%-44s %10.1f\n", v.name, best_ms([&] { pixel(one, p); }));
+        const double ms = best_ms([&] { pixel(one, p); });
+        if (v.top_k == 0 && v.weighting == Weighting::Correlation) all_channels_ms = ms;
+        std::printf("%-44s %10.1f %13.2fx\n", v.name, ms, ms / all_channels_ms);
     }
 
     std::printf("\ngrowth, pixel correlation (all), ms\n%-10s %12s %12s %12s %12s\n", "", "1x", "2x", "4x", "8x");
@@ -188,14 +193,20 @@ int main(int argc, char** argv) {
 
     if (full_reference) compare_full_run(one);
 
-    std::printf("\njoint, n=20, 1200 output frames%14s\n", "ms");
+    // Joint (issue 16: at most 100 ms on a quiet machine) beside pixel's all channels, timed
+    // again here so that both see the same load.
+    const PixelParams all_p = pixel_params_for(Weighting::Correlation, 0, 1200);
+    const double pixel_ms = best_ms([&] { pixel(one, all_p); });
+    std::printf("\njoint, n=20, 1200 output frames%13s %14s\n", "CPU ms", "vs pixel all");
+    std::printf("%-44s %10.1f %13.2fx\n", "pixel, correlation (all channels)", pixel_ms, 1.0);
     for (Weighting w : {Weighting::Correlation, Weighting::Physical}) {
         JointParams p;
         p.weighting = w;
         p.frames = 1200;
         const double ms = best_ms([&] { (void)run_joint(one, p); });
-        std::printf("%-44s %10.1f\n", w == Weighting::Correlation ? "RV-coefficient weights" : "physical (tree steps)",
-                    ms);
+        std::printf("%-44s %10.1f %13.2fx\n",
+                    w == Weighting::Correlation ? "joint, RV-coefficient weights" : "joint, physical (tree steps)", ms,
+                    ms / pixel_ms);
     }
     return 0;
 }

@@ -3,6 +3,7 @@
 // identical outputs, and the 120 -> 30 fps subsampling.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "core/analysis/contacts.h"
 #include "core/analysis/diversity.h"
@@ -225,4 +226,38 @@ TEST_CASE("Errors say which motion does not fit") {
     REQUIRE_FALSE(too_short.ok());
     CHECK(too_short.error().message.find("input 1") != std::string::npos);
     CHECK(measure_single_example({}, {&walk}).ok() == false);
+}
+
+namespace {
+
+// GANimator's nn_dp as its kernel computes it (group costs by running sums, then the
+// O(L^2 x L_input) minimum over segment starts and input offsets), per output frame.
+double reference_global_diversity(const Eigen::MatrixXd& out, const Eigen::MatrixXd& in, int tmin) {
+    const Eigen::Index L = out.rows(), n = in.rows();
+    Eigen::MatrixXd cost(L, n);
+    for (Eigen::Index t = 0; t < L; ++t) cost.row(t) = (in.rowwise() - out.row(t)).rowwise().norm().transpose();
+    std::vector<double> g(size_t(L) + 1, std::numeric_limits<double>::infinity());
+    g[0] = 0.0;
+    for (Eigen::Index i = tmin; i <= L; ++i)
+        for (Eigen::Index l = 0; l <= i - tmin; ++l)
+            for (Eigen::Index k = 0; k + (i - l) <= n; ++k) {
+                double segment = 0.0;
+                for (Eigen::Index s = 0; s < i - l; ++s) segment += cost(l + s, k + s);
+                g[size_t(i)] = std::min(g[size_t(i)], g[size_t(l)] + segment);
+            }
+    return g[size_t(L)] / double(L);
+}
+
+}  // namespace
+
+TEST_CASE("Global diversity equals the reference code's dynamic programme") {
+    const Motion walk = cmu_07_05();
+    const Motion shuffle = shuffled_strides(walk, strides_of(walk));
+    const Motion still = constant_pose(walk, 300, 300);
+    const Eigen::MatrixXd in = single_example_features(walk, 4, 0.54);
+    for (const Motion* out : {&shuffle, &still}) {
+        const SingleExampleMetrics m = measure(walk, {out});
+        const double reference = reference_global_diversity(single_example_features(*out, 4, 0.54), in, 30);
+        CHECK(m.global_diversity == Approx(reference).epsilon(1e-9));
+    }
 }

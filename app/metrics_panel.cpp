@@ -105,6 +105,14 @@ void MetricsPanel::gui() {
     row("jerk p99 (m/s^3)", p, [](const MotionMetrics& m) { return fixed(m.jerk.p99_m_s3, 0); });
     row("seams", p, worst_seam);
     row("coverage", p, [](const MotionMetrics& m) { return m.coverage ? fixed(m.coverage->ratio, 2) : "-"; });
+    // GANimator's suite: the synthesized walk against the input clip (6D rotations + contacts at 30 fps).
+    row("coverage (GANimator)", p, [](const MotionMetrics& m) {
+        return m.single_example ? fixed(100.0 * m.single_example->coverage, 1) + "%" : "-";
+    });
+    row("global diversity", p,
+        [](const MotionMetrics& m) { return m.single_example ? fixed(m.single_example->global_diversity, 3) : "-"; });
+    row("local diversity", p,
+        [](const MotionMetrics& m) { return m.single_example ? fixed(m.single_example->local_diversity, 3) : "-"; });
     row("longest verbatim run", p, [](const MotionMetrics& m) {
         return m.novelty ? fixed(m.novelty->longest_run_s, 2) + " s (" + std::to_string(m.novelty->longest_run_frames) +
                                " frames)"

@@ -66,5 +66,6 @@ Command add_loop_command(CLI::App& app);
 Command add_correlation_command(CLI::App& app);
 Command add_image_command(CLI::App& app);
 Command add_batch_command(CLI::App& app);
+Command add_evaluate_command(CLI::App& app);
 
 }  // namespace motex::cli

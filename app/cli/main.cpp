@@ -11,9 +11,9 @@ int run(int argc, char** argv) {
     app.require_subcommand(1);
     app.fallthrough(false);
     const Command commands[] = {
-        add_info_command(app),    add_fk_command(app),    add_convert_command(app), add_generate_walk_command(app),
-        add_analyze_command(app), add_synth_command(app), add_loop_command(app),    add_correlation_command(app),
-        add_image_command(app),   add_batch_command(app),
+        add_info_command(app),    add_fk_command(app),    add_convert_command(app),  add_generate_walk_command(app),
+        add_analyze_command(app), add_synth_command(app), add_loop_command(app),     add_correlation_command(app),
+        add_image_command(app),   add_batch_command(app), add_evaluate_command(app),
     };
     try {
         app.parse(argc, argv);

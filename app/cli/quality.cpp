@@ -30,6 +30,13 @@ nlohmann::json cleanup_json(const CleanupReport& report) {
             {"right", foot(report.right)}};
 }
 
+void print_single_example(const SingleExampleMetrics& m) {
+    fmt::print("  single-ex.  coverage {:.1f}%, global diversity {:.3f}, local diversity {:.3f}", 100.0 * m.coverage,
+               m.global_diversity, m.local_diversity);
+    if (m.inter_diversity) fmt::print(", inter diversity {:.4f}", *m.inter_diversity);
+    fmt::print(" ({} joints + {} contacts at {:g} fps)\n", m.joints.size(), m.contact_joints.size(), m.fps);
+}
+
 void print_quality(const MotionMetrics& m) {
     if (m.skate)
         fmt::print("  foot skate  {:.4f} of frames, sliding {:.3f} mm/frame\n", m.skate->ratio, m.skate->sliding_mm);
@@ -43,6 +50,7 @@ void print_quality(const MotionMetrics& m) {
                    worst->ratio, worst->frame, above);
     }
     if (m.coverage) fmt::print("  coverage    {:.3f} of the input's 30-frame windows\n", m.coverage->ratio);
+    if (m.single_example) print_single_example(*m.single_example);
     if (m.novelty)
         fmt::print("  verbatim    longest run {} frames ({:.2f} s)\n", m.novelty->longest_run_frames,
                    m.novelty->longest_run_s);

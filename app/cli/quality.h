@@ -15,6 +15,9 @@ MotionMetrics output_metrics(const std::vector<Motion>& inputs, const SynthesisR
 // The cleanup's before/after skate and what it locked.
 nlohmann::json cleanup_json(const CleanupReport& report);
 
+// One line: GANimator's coverage and global, local (and inter) diversity, with the joint set.
+void print_single_example(const SingleExampleMetrics& metrics);
+
 // A few lines: skate, sliding, jerk, seams, coverage, novelty, strides.
 void print_quality(const MotionMetrics& metrics);
 

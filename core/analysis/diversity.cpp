@@ -151,15 +151,6 @@ std::vector<std::string> joint_names(const Skeleton& skeleton, const std::vector
     return names;
 }
 
-Status check_same_skeleton(const Motion& reference, const Motion& motion, const std::string& what) {
-    const std::vector<std::string> expected = joint_names(reference.skeleton, compared_joints(reference.skeleton));
-    const std::vector<std::string> got = joint_names(motion.skeleton, compared_joints(motion.skeleton));
-    if (expected == got) return Ok{};
-    return engine_error("expected " + what + " on the first input's skeleton (" + std::to_string(expected.size()) +
-                        " joints), got " + std::to_string(got.size()) + " joints" +
-                        (expected.size() == got.size() ? " named differently" : ""));
-}
-
 Status check_params(const SingleExampleParams& p) {
     if (!(p.fps > 0.0)) return engine_error("expected an evaluation fps above 0");
     if (p.coverage_window < 1 || p.min_segment < 1 || p.local_window < 1)
@@ -167,13 +158,27 @@ Status check_params(const SingleExampleParams& p) {
     return Ok{};
 }
 
-Status check_length(const Eigen::MatrixXd& features, int needed, const std::string& what, double fps) {
-    if (features.rows() > needed) return Ok{};
-    return engine_error("expected " + what + " longer than " + std::to_string(needed) + " frames at " +
-                        std::to_string(int(std::lround(fps))) + " fps, got " + std::to_string(features.rows()));
+Status with_prefix(Status status, const std::string& prefix) {
+    if (status) return status;
+    return engine_error(prefix + ": " + status.error().message);
 }
 
 }  // namespace
+
+Status fits_single_example(const Motion& reference, const Motion& motion, const SingleExampleParams& params) {
+    const std::vector<std::string> expected = joint_names(reference.skeleton, compared_joints(reference.skeleton));
+    const std::vector<std::string> got = joint_names(motion.skeleton, compared_joints(motion.skeleton));
+    if (expected != got)
+        return engine_error("expected the first input's skeleton (" + std::to_string(expected.size()) +
+                            " joints), got " + std::to_string(got.size()) + " joints" +
+                            (expected.size() == got.size() ? " named differently" : ""));
+    const int step = evaluation_step(motion.fps, params.fps);
+    const int frames = (motion.frame_count() + step - 1) / step;
+    const int needed = std::max({params.coverage_window, params.local_window, params.min_segment - 1});
+    if (frames > needed) return Ok{};
+    return engine_error("expected more than " + std::to_string(needed) + " frames at " +
+                        std::to_string(int(std::lround(motion.fps / step))) + " fps, got " + std::to_string(frames));
+}
 
 int evaluation_step(double clip_fps, double fps) {
     if (!(clip_fps > 0.0) || !(fps > 0.0)) return 1;
@@ -210,21 +215,15 @@ Result<SingleExampleMetrics> measure_single_example(const std::vector<const Moti
     };
     std::vector<Eigen::MatrixXd> input_features, output_features;
     for (size_t i = 0; i < inputs.size(); ++i) {
-        if (Status s = check_same_skeleton(reference, *inputs[i], "input " + std::to_string(i + 1)); !s)
-            return s.error();
+        const std::string name = "input " + std::to_string(i + 1);
+        if (Status s = with_prefix(fits_single_example(reference, *inputs[i], params), name); !s) return s.error();
         input_features.push_back(features_of(*inputs[i]));
-        const int needed = std::max({params.coverage_window, params.local_window, params.min_segment - 1});
-        if (Status s = check_length(input_features.back(), needed, "input " + std::to_string(i + 1), params.fps); !s)
-            return s.error();
         metrics.input_frames.push_back(int(input_features.back().rows()));
     }
     for (size_t o = 0; o < outputs.size(); ++o) {
-        if (Status s = check_same_skeleton(reference, *outputs[o], "output " + std::to_string(o + 1)); !s)
-            return s.error();
+        const std::string name = "output " + std::to_string(o + 1);
+        if (Status s = with_prefix(fits_single_example(reference, *outputs[o], params), name); !s) return s.error();
         output_features.push_back(features_of(*outputs[o]));
-        const int needed = std::max({params.coverage_window, params.local_window, params.min_segment - 1});
-        if (Status s = check_length(output_features.back(), needed, "output " + std::to_string(o + 1), params.fps); !s)
-            return s.error();
         metrics.output_frames.push_back(int(output_features.back().rows()));
     }
     for (const Eigen::MatrixXd& out : output_features) {

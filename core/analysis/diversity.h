@@ -73,6 +73,10 @@ Result<SingleExampleMetrics> measure_single_example(const std::vector<const Moti
                                                     const std::vector<const Motion*>& outputs,
                                                     const SingleExampleParams& params = {});
 
+// Ok when `motion` can be evaluated against `reference` (the first input): the same joints,
+// and longer than every window at the evaluation rate; else an error saying what differs.
+Status fits_single_example(const Motion& reference, const Motion& motion, const SingleExampleParams& params = {});
+
 // The frame step that brings `clip_fps` closest to `fps` (at least 1): 120 -> 30 gives 4.
 int evaluation_step(double clip_fps, double fps);
 

@@ -369,6 +369,11 @@ MotionMetrics compute_metrics(const Motion& motion, const MetricsOptions& option
             m.coverage = std::move(cov).value();
         else
             m.notes.push_back("no coverage: " + cov.error().message);
+        Result<SingleExampleMetrics> single = measure_single_example(inputs, {&motion}, options.single_example);
+        if (single)
+            m.single_example = std::move(single).value();
+        else
+            m.notes.push_back("no single-example metrics: " + single.error().message);
     }
     if (options.provenance != nullptr) {
         Novelty nov;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/analysis/contacts.h"
+#include "core/analysis/diversity.h"
 #include "core/analysis/feet.h"
 #include "core/analysis/strides.h"
 #include "core/error.h"
@@ -134,6 +135,7 @@ struct MetricsOptions {
     SkateParams skate;
     ContactParams contacts;
     CoverageParams coverage;
+    SingleExampleParams single_example;
 };
 
 struct MotionMetrics {
@@ -149,6 +151,9 @@ struct MotionMetrics {
     StrideMetrics strides;             // touchdown count 0 when the feet cannot be found
     std::vector<std::string> notes;    // why a part is absent
     double elapsed_ms = 0.0;           // time compute_metrics took
+    // GANimator's coverage and diversities against the inputs (core/analysis/diversity.h);
+    // absent without inputs or when they do not fit.
+    std::optional<SingleExampleMetrics> single_example;
 };
 
 // All metrics of one motion (FK once, feet found once). Never fails: a part that cannot be

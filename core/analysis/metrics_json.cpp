@@ -74,6 +74,27 @@ nlohmann::json metrics_json(const StrideMetrics& strides) {
     return {{"touchdown", metrics_json(strides.touchdown)}, {"autocorrelation", metrics_json(strides.autocorrelation)}};
 }
 
+nlohmann::json metrics_json(const SingleExampleMetrics& single) {
+    nlohmann::json per_output = nlohmann::json::array();
+    for (const SingleExampleScores& s : single.per_output)
+        per_output.push_back({{"coverage", s.coverage},
+                              {"global_diversity", s.global_diversity},
+                              {"local_diversity", s.local_diversity}});
+    nlohmann::json json = {
+        {"coverage", single.coverage},
+        {"global_diversity", single.global_diversity},
+        {"local_diversity", single.local_diversity},
+        {"per_output", per_output},
+        {"joints", {{"count", single.joints.size()}, {"names", single.joints}}},
+        {"contact_joints", single.contact_joints},
+        {"features", single.features},
+        {"frames", {{"inputs", single.input_frames}, {"outputs", single.output_frames}}},
+        {"fps", single.fps},
+    };
+    if (single.inter_diversity) json["inter_diversity"] = *single.inter_diversity;
+    return json;
+}
+
 nlohmann::json metrics_json(const MotionMetrics& metrics) {
     nlohmann::json seams = nlohmann::json::array();
     for (const SeamJerk& s : metrics.seams) seams.push_back(metrics_json(s));
@@ -86,6 +107,7 @@ nlohmann::json metrics_json(const MotionMetrics& metrics) {
         {"reference_p99_jerk_m_s3", metrics.reference_p99_m_s3},
         {"seams", seams},
         {"coverage", optional_json(metrics.coverage)},
+        {"single_example", optional_json(metrics.single_example)},
         {"novelty", optional_json(metrics.novelty)},
         {"strides", metrics_json(metrics.strides)},
         {"notes", metrics.notes},

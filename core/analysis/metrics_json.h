@@ -13,6 +13,9 @@ nlohmann::json metrics_json(const FootSkate& skate);
 nlohmann::json metrics_json(const Jerk& jerk);
 nlohmann::json metrics_json(const SeamJerk& seam);
 nlohmann::json metrics_json(const Coverage& coverage);
+// "coverage", "global_diversity", "local_diversity", "inter_diversity" (with several outputs),
+// the joint set, frames and fps.
+nlohmann::json metrics_json(const SingleExampleMetrics& single);
 nlohmann::json metrics_json(const Novelty& novelty);
 nlohmann::json metrics_json(const StrideStats& strides);
 nlohmann::json metrics_json(const CyclePeriod& period);

@@ -15,3 +15,6 @@ target_compile_definitions(figures_metrics PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCA
 add_executable(figures_goals figures_goals.cpp)
 target_link_libraries(figures_goals PRIVATE motex_core motex_warnings)
 target_compile_definitions(figures_goals PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")
+add_executable(figures_diversity figures_diversity.cpp)
+target_link_libraries(figures_diversity PRIVATE motex_core motex_warnings)
+target_compile_definitions(figures_diversity PRIVATE MOTEX_MOCAP_DIR="${MOTEX_MOCAP_DIR}")

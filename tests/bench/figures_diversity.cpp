@@ -138,6 +138,18 @@ void measure(const Clip& clip, Method method, const Motion& input, int seeds) {
                 local.mean(), local.stddev(), m->inter_diversity.value_or(0.0), ms.mean(), ms.stddev());
 }
 
+// A still pose twice the input's length: what the papers' threshold lets through on this walk
+// (a row of 100% says the threshold lies above chance here).
+void measure_still_pose(const Clip& clip, const Motion& input) {
+    Motion still = input;
+    still.frames = FrameImage(2 * input.frame_count(), input.frames.cols());
+    for (int t = 0; t < still.frame_count(); ++t) still.frames.row(t) = input.frames.row(input.frame_count() / 2);
+    const Result<SingleExampleMetrics> m = measure_single_example({&input}, {&still});
+    if (!m) return;
+    std::printf("| %-13s | still pose | %5.1f%%        | %5.3f         | %5.3f         | —      | —               |\n",
+                clip.name, 100.0 * m->coverage, m->global_diversity, m->local_diversity);
+}
+
 void print_published() {
     // Mixamo clips (24 joints + 4 contacts), not these walks: the threshold and the costs
     // grow with the joint count and the data's range of motion, so compare with care.
@@ -164,6 +176,7 @@ int main(int argc, char** argv) {
         if (!o.clip.empty() && std::string(clip.name).find(o.clip) == std::string::npos) continue;
         const Motion input = load_or_exit(clip);
         for (const Method method : methods) measure(clip, method, input, o.seeds);
+        measure_still_pose(clip, input);
     }
     print_published();
     return 0;

@@ -261,3 +261,14 @@ TEST_CASE("Global diversity equals the reference code's dynamic programme") {
         CHECK(m.global_diversity == Approx(reference).epsilon(1e-9));
     }
 }
+
+TEST_CASE("An output too long for its inputs' frame costs is refused, not measured out of memory") {
+    const Motion walk = cmu_07_05();  // 130 frames at 30 fps
+    SingleExampleParams small;
+    small.max_frame_pairs = 130 * 129;
+    const Result<SingleExampleMetrics> r = measure_single_example({&walk}, {&walk}, small);
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().message.find("frame pairs") != std::string::npos);
+    small.max_frame_pairs = 130 * 130;
+    CHECK(measure_single_example({&walk}, {&walk}, small).ok());
+}

@@ -226,6 +226,13 @@ Result<SingleExampleMetrics> measure_single_example(const std::vector<const Moti
         output_features.push_back(features_of(*outputs[o]));
         metrics.output_frames.push_back(int(output_features.back().rows()));
     }
+    long long input_rows = 0;
+    for (const Eigen::MatrixXd& in : input_features) input_rows += in.rows();
+    for (size_t o = 0; o < output_features.size(); ++o)
+        if (output_features[o].rows() * input_rows > params.max_frame_pairs)
+            return engine_error("output " + std::to_string(o + 1) + ": expected at most " +
+                                std::to_string(params.max_frame_pairs) + " frame pairs with the inputs, got " +
+                                std::to_string(output_features[o].rows() * input_rows));
     for (const Eigen::MatrixXd& out : output_features) {
         std::vector<DiagonalCosts> costs;
         for (const Eigen::MatrixXd& in : input_features) costs.emplace_back(out, in);

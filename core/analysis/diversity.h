@@ -21,6 +21,9 @@ struct SingleExampleParams {
     // Foot contact channel: 1 when the foot joint moved less than this since the previous
     // evaluated frame (GANimator: 0.018 m per frame at 30 fps).
     double contact_speed_m_s = 0.54;
+    // The frame costs of an output against all inputs are held at once (8 bytes a pair):
+    // refuse above this many pairs rather than exhaust memory (50 M: 400 MB).
+    long long max_frame_pairs = 50'000'000;
 };
 
 // The figures of one output.
@@ -68,7 +71,7 @@ Eigen::MatrixXd single_example_features(const Motion& motion, int step, double c
 //             SinMDM's evaluation takes it), over the frames all outputs have.
 // Matches never span two inputs (the reference concatenates them). Fails when there is no
 // input or output, a skeleton differs, or a motion is shorter than a window at the
-// evaluation rate.
+// evaluation rate, or an output's frame pairs exceed max_frame_pairs.
 Result<SingleExampleMetrics> measure_single_example(const std::vector<const Motion*>& inputs,
                                                     const std::vector<const Motion*>& outputs,
                                                     const SingleExampleParams& params = {});

@@ -99,7 +99,11 @@ void MetricsPanel::gui() {
     const MetricsPair& p = m_shown;
     row("frames", p,
         [](const MotionMetrics& m) { return std::to_string(m.frames) + " (" + fixed(m.duration_s, 2) + " s)"; });
-    row("foot-skate ratio", p, [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->ratio, 3) : "-"; });
+    row("foot-skate ratio (GMD)", p, [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->ratio, 3) : "-"; });
+    row("swing-foot drag", p,
+        [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->swing_drag_ratio, 3) : "-"; });
+    row("foot-skate refined", p,
+        [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->refined_ratio, 3) : "-"; });
     row("sliding (mm/frame)", p, [](const MotionMetrics& m) { return m.skate ? fixed(m.skate->sliding_mm, 2) : "-"; });
     row("jerk mean (m/s^3)", p, [](const MotionMetrics& m) { return fixed(m.jerk.mean_m_s3, 0); });
     row("jerk p99 (m/s^3)", p, [](const MotionMetrics& m) { return fixed(m.jerk.p99_m_s3, 0); });

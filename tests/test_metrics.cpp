@@ -71,6 +71,45 @@ Motion cubic_point(int frames, double fps) {
     return m;
 }
 
+// Two feet as free points (metres, Y up, `fps`): LeftFoot and RightFoot carry position channels,
+// each with a toe at the same place. The right foot stands at the origin on the floor; the
+// left one is at `left_height` and moves along X by left_x[t].
+Motion two_point_feet(const std::vector<double>& left_x, double left_height, double fps) {
+    Motion m;
+    Joint root;
+    root.name = "Hips";
+    m.skeleton.joints.push_back(root);
+    for (const char* side : {"Left", "Right"}) {
+        Joint foot;
+        foot.name = std::string(side) + "Foot";
+        foot.parent = 0;
+        foot.channels = {ChannelType::Xposition, ChannelType::Yposition, ChannelType::Zposition};
+        m.skeleton.joints.push_back(foot);
+        Joint toe;
+        toe.name = std::string(side) + "ToeBase";
+        toe.parent = static_cast<int>(m.skeleton.joints.size()) - 1;
+        m.skeleton.joints.push_back(toe);
+    }
+    m.skeleton.assign_columns();
+    m.fps = fps;
+    m.unit = LengthUnit::metres();
+    m.up_axis = UpAxis::Y;
+    m.frames = FrameImage::Zero(Eigen::Index(left_x.size()), 6);
+    for (size_t t = 0; t < left_x.size(); ++t) {
+        m.frames(Eigen::Index(t), 0) = left_x[t];
+        m.frames(Eigen::Index(t), 1) = left_height;
+        m.frames(Eigen::Index(t), 3) = 0.3;  // the right foot stands 30 cm to the side
+    }
+    return m;
+}
+
+// x of a foot sliding at `speed` m/s for `frames` frames.
+std::vector<double> sliding_x(int frames, double speed, double fps) {
+    std::vector<double> x(static_cast<size_t>(frames));
+    for (int t = 0; t < frames; ++t) x[size_t(t)] = speed * t / fps;
+    return x;
+}
+
 }  // namespace
 
 TEST_CASE("percentile: a value of the data at rank round(p (n - 1))", "[metrics]") {
@@ -184,16 +223,27 @@ TEST_CASE("foot skate of real and generated walks", "[metrics][real]") {
     const FootSkate bandai = skate_of(load("bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh"));
     const FootSkate generated = skate_of(generated_walk());
 
-    // Real captures: planted feet do not slide faster than 0.5 m/s for long.
-    CHECK(bvh.ratio < 0.02);
-    CHECK(cmu12.ratio < 0.04);
-    CHECK(bandai.ratio < 0.02);
-    // The generator plants its feet exactly; its toe swings below 5 cm, and is not a skate.
-    CHECK(generated.ratio == 0.0);
-    CHECK(generated.skating_frames == 0);
+    // GMD's ratio counts the toe wherever it is low and fast, swing included: a real walk's toe
+    // leaves and meets the floor at speed, and CMU 12_01's and Bandai's toes barely clear 5 cm
+    // (measured: 0.041, 0.255, 0.294). Nearly all of it is swing-foot drag (the other foot stands).
+    CHECK(bvh.ratio == Approx(0.041).margin(0.005));
+    CHECK(cmu12.ratio == Approx(0.255).margin(0.01));
+    CHECK(bandai.ratio == Approx(0.294).margin(0.01));
+    CHECK(bvh.swing_drag_ratio <= bvh.ratio);
+    CHECK(bandai.swing_drag_ratio == Approx(bandai.ratio).margin(0.02));
+    // The refined variant: planted feet of real captures do not slide faster than 0.5 m/s for long.
+    CHECK(bvh.refined_ratio < 0.02);
+    CHECK(cmu12.refined_ratio < 0.04);
+    CHECK(bandai.refined_ratio < 0.02);
+    // The generator plants its feet exactly; its toe swings below 5 cm: GMD counts it, the refined
+    // variant calls it stepping.
+    CHECK(generated.refined_ratio == 0.0);
+    CHECK(generated.refined_skating_frames == 0);
+    CHECK(generated.ratio > 0.0);
 
     // The same take as BVH and ASF/AMC: the feet are the same bones (BVH offsets = ASF vectors).
     CHECK(amc.ratio == Approx(bvh.ratio).margin(0.002));
+    CHECK(amc.refined_ratio == Approx(bvh.refined_ratio).margin(0.002));
     CHECK(amc.sliding_mm == Approx(bvh.sliding_mm).epsilon(0.01));
 
     // Weighted sliding per frame (measured: 0.27, 0.87, 11.5 at 30 fps, 0.94 mm).
@@ -202,6 +252,81 @@ TEST_CASE("foot skate of real and generated walks", "[metrics][real]") {
     CHECK(bandai.sliding_mm == Approx(11.48).margin(0.5));
     CHECK(generated.sliding_mm == Approx(0.942).margin(0.05));
     CHECK(bvh.sliding_mm == Approx(bvh.left_sliding_mm + bvh.right_sliding_mm));
+}
+
+TEST_CASE("GMD foot skate on constructed feet: both frames under 5 cm, faster than 0.5 m/s now and over 0.25 s",
+          "[metrics]") {
+    constexpr int kFrames = 101;  // 100 steps
+    SECTION("a foot sliding at 0.6 m/s at 3 cm skates but for GMD's zero-padded ends") {
+        // At 20 fps the average spans 5 steps; the first and last two see zeros beyond the ends
+        // (0.6 x 3/5 and x 4/5, both under 0.5): 96 of 100 steps.
+        const FootSkate s = skate_of(two_point_feet(sliding_x(kFrames, 0.6, 20.0), 0.03, 20.0));
+        CHECK(s.skating_frames == 96);
+        CHECK(s.ratio == Approx(0.96));
+        CHECK(s.left_ratio == Approx(0.96));
+        CHECK(s.right_ratio == 0.0);
+        // The right foot stands: all of it is the swing-foot drag.
+        CHECK(s.swing_drag_ratio == Approx(0.96));
+        CHECK(s.swing_drag_frames == 96);
+    }
+    SECTION("slower than 0.5 m/s, or 6 cm up, is no skate") {
+        CHECK(skate_of(two_point_feet(sliding_x(kFrames, 0.4, 20.0), 0.03, 20.0)).ratio == 0.0);
+        CHECK(skate_of(two_point_feet(sliding_x(kFrames, 0.6, 20.0), 0.06, 20.0)).ratio == 0.0);
+        CHECK(skate_of(two_point_feet(sliding_x(kFrames, 0.6, 20.0), 0.06, 20.0)).swing_drag_ratio == 0.0);
+    }
+    SECTION("a two-step spike skates only when its 5-step average beats 0.5 m/s (2 v / 5 > 0.5)") {
+        const auto spike = [&](double speed, double fps) {
+            std::vector<double> x(size_t(kFrames), 0.0);
+            for (int t = 51; t < kFrames; ++t) x[size_t(t)] = speed / fps * std::min(t - 50, 2);
+            return skate_of(two_point_feet(x, 0.03, fps));
+        };
+        CHECK(spike(1.0, 20.0).skating_frames == 0);  // 0.4 m/s on average
+        CHECK(spike(2.0, 20.0).skating_frames == 2);  // 0.8 m/s: the two fast steps, not their neighbours
+        CHECK(spike(2.0, 20.0).ratio == Approx(0.02));
+        // At 30 fps the 0.25 s are 7 steps: 2 v / 7 must beat 0.5.
+        CHECK(gmd_average_window_frames(0.25, 30.0) == 7);
+        CHECK(spike(1.6, 30.0).skating_frames == 0);
+        CHECK(spike(2.0, 30.0).skating_frames == 2);
+    }
+    SECTION("the other foot moving faster than 0.3 m/s is no swing-foot drag") {
+        Motion both = two_point_feet(sliding_x(kFrames, 0.6, 20.0), 0.03, 20.0);
+        for (int t = 0; t < kFrames; ++t) both.frames(t, 5) = 0.4 * t / 20.0;  // the right foot walks off along Z
+        const FootSkate s = skate_of(both);
+        CHECK(s.ratio == Approx(0.96));
+        CHECK(s.swing_drag_ratio == 0.0);
+    }
+    SECTION("metres and seconds whatever the unit and frame rate") {
+        CHECK(gmd_average_window_frames(0.25, 20.0) == 5);
+        CHECK(gmd_average_window_frames(0.25, 120.0) == 31);  // 30 steps, rounded to the odd 31
+        CHECK(gmd_average_window_frames(0.0, 120.0) == 1);
+        for (double fps : {30.0, 120.0}) {
+            const int frames = static_cast<int>(5.0 * fps) + 1;  // 5 s
+            Motion m = two_point_feet(sliding_x(frames, 0.6, fps), 0.03, fps);
+            const FootSkate metres = skate_of(m);
+            // At each end, the steps whose zero-padded average 0.6 n / W (n steps of the window
+            // inside) is not above 0.5: 2 of W = 7 at 30 fps (n <= 5), 10 of W = 31 at 120 fps (n <= 25).
+            CHECK(metres.skating_frames == (fps == 30.0 ? 150 - 2 * 2 : 600 - 2 * 10));
+            m.frames *= 100.0;
+            m.unit = LengthUnit::centimetres();
+            const FootSkate centimetres = skate_of(m);
+            CHECK(centimetres.skating_frames == metres.skating_frames);
+            CHECK(centimetres.swing_drag_frames == metres.swing_drag_frames);
+        }
+    }
+}
+
+TEST_CASE("GMD foot skate of a real walk at 120 fps and every 4th frame (30 fps) agree", "[metrics][real]") {
+    const Motion walk = load("cmu-amc/mocapPlayer/07_05-walk.amc", kAsf07);
+    Motion slow = walk;
+    const Eigen::Index rows = (walk.frames.rows() + 3) / 4;
+    slow.frames = FrameImage(rows, walk.frames.cols());
+    for (Eigen::Index r = 0; r < rows; ++r) slow.frames.row(r) = walk.frames.row(4 * r);
+    slow.fps = walk.fps / 4.0;
+    const FootSkate fast = skate_of(walk), sampled = skate_of(slow);
+    std::printf("07_05 GMD skate: 120 fps %.4f, 30 fps %.4f; swing drag %.4f, %.4f\n", fast.ratio, sampled.ratio,
+                fast.swing_drag_ratio, sampled.swing_drag_ratio);
+    CHECK(sampled.ratio == Approx(fast.ratio).margin(0.02));
+    CHECK(sampled.swing_drag_ratio == Approx(fast.swing_drag_ratio).margin(0.02));
 }
 
 TEST_CASE("injected foot slide raises skate ratio and sliding", "[metrics][real]") {
@@ -373,7 +498,8 @@ TEST_CASE("compute_metrics of a patch-synthesized walk", "[metrics][real]") {
     CHECK(m.coverage->ratio > 0.8);
     CHECK(m.seams.size() == out->seams.size());
     REQUIRE(m.skate.has_value());
-    CHECK(m.skate->ratio < 0.05);
+    CHECK(m.skate->refined_ratio < 0.05);
+    CHECK(m.skate->ratio < 0.041 + 0.03);  // GMD: the input's 0.041 and a little at the seams
     CHECK(m.strides.touchdown.count >= 5);
     std::printf("patch output strides: %d touchdown strides of %.3f s, autocorrelation %.3f s\n",
                 m.strides.touchdown.count, m.strides.touchdown.mean_seconds, m.strides.autocorrelation.seconds);

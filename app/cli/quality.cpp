@@ -32,7 +32,9 @@ nlohmann::json cleanup_json(const CleanupReport& report) {
 
 void print_quality(const MotionMetrics& m) {
     if (m.skate)
-        fmt::print("  foot skate  {:.4f} of frames, sliding {:.3f} mm/frame\n", m.skate->ratio, m.skate->sliding_mm);
+        fmt::print(
+            "  foot skate  {:.4f} of frames (GMD), swing-foot drag {:.4f}, refined {:.4f}, sliding {:.3f} mm/frame\n",
+            m.skate->ratio, m.skate->swing_drag_ratio, m.skate->refined_ratio, m.skate->sliding_mm);
     fmt::print("  jerk        mean {:.1f} m/s^3, p99 {:.1f} m/s^3\n", m.jerk.mean_m_s3, m.jerk.p99_m_s3);
     if (!m.seams.empty()) {
         const auto worst = std::max_element(m.seams.begin(), m.seams.end(),

@@ -100,6 +100,62 @@ double weighted_sliding_m(const FootSteps& foot, const SkateParams& params) {
     return sum;
 }
 
+// One foot joint per frame for the GMD figure: the toe (SMPL's "foot" joint, the ball of the
+// foot), the ankle where there is none. Heights per frame, horizontal travel per step, metres.
+struct FootTrack {
+    std::vector<double> height_m;  // T entries
+    std::vector<double> travel_m;  // T - 1 entries: step t -> t+1
+    bool valid = false;
+};
+
+FootTrack gmd_track(const Motion& motion, const PoseTrack& poses, const FootJoints& foot, int frames, double ground) {
+    FootTrack track;
+    const int joint = valid_joint(poses, foot.toe) ? foot.toe : foot.ankle;
+    if (!valid_joint(poses, joint)) return track;
+    const Vec3 up = up_vector(motion.up_axis);
+    const double metres = motion.unit.metres_per_unit;
+    track.height_m.resize(size_t(frames));
+    track.travel_m.resize(size_t(std::max(0, frames - 1)));
+    for (int t = 0; t < frames; ++t) {
+        const Vec3 p = poses.at(t, joint).position;
+        track.height_m[size_t(t)] = (glm::dot(p, up) - ground) * metres;
+        if (t + 1 < frames) {
+            Vec3 d = poses.at(t + 1, joint).position - p;
+            d -= glm::dot(d, up) * up;
+            track.travel_m[size_t(t)] = glm::length(d) * metres;
+        }
+    }
+    track.valid = true;
+    return track;
+}
+
+// The centred mean over `window` entries, entries beyond the ends counting as 0 (GMD's
+// uniform_filter1d in 'constant' mode), so a skate at the very end needs a faster foot.
+std::vector<double> zero_padded_mean(const std::vector<double>& v, int window) {
+    const int n = static_cast<int>(v.size()), half = window / 2;
+    std::vector<double> prefix(size_t(n) + 1, 0.0);
+    for (int t = 0; t < n; ++t) prefix[size_t(t) + 1] = prefix[size_t(t)] + v[size_t(t)];
+    std::vector<double> out(static_cast<size_t>(n));
+    for (int t = 0; t < n; ++t)
+        out[size_t(t)] = (prefix[size_t(std::min(n, t + half + 1))] - prefix[size_t(std::max(0, t - half))]) / window;
+    return out;
+}
+
+// GMD's test per step: below the height at both frames, faster than the speed now and on average.
+std::vector<bool> gmd_skating(const FootTrack& foot, double fps, int window, const SkateParams& params) {
+    std::vector<bool> flags(foot.travel_m.size(), false);
+    if (!foot.valid) return flags;
+    std::vector<double> speed(foot.travel_m.size());
+    for (size_t t = 0; t < speed.size(); ++t) speed[t] = foot.travel_m[t] * fps;
+    const std::vector<double> average = zero_padded_mean(speed, window);
+    for (size_t t = 0; t < flags.size(); ++t) {
+        const bool contact =
+            foot.height_m[t] < params.contact_height_m && foot.height_m[t + 1] < params.contact_height_m;
+        flags[t] = contact && speed[t] > params.skate_speed_m_s && average[t] > params.skate_speed_m_s;
+    }
+    return flags;
+}
+
 int count_true(const std::vector<bool>& flags) {
     return static_cast<int>(std::count(flags.begin(), flags.end(), true));
 }
@@ -209,7 +265,9 @@ namespace {
 struct SkateInputs {
     bool valid = false;
     int frames = 0;
-    FootSteps left, right;
+    double fps = 0.0;
+    FootSteps left, right;          // refined: the lower of ankle and toe
+    FootTrack left_gmd, right_gmd;  // GMD: the toe (the ankle without one)
 };
 
 SkateInputs skate_inputs(const Motion& motion, const PoseTrack& poses, const Feet& feet) {
@@ -218,22 +276,69 @@ SkateInputs skate_inputs(const Motion& motion, const PoseTrack& poses, const Fee
     if (in.frames < 2 || !(motion.unit.metres_per_unit > 0.0) || !(motion.fps > 0.0) || !std::isfinite(motion.fps))
         return in;
     const double ground = estimate_ground_height(motion, poses, feet);
+    in.fps = motion.fps;
     in.left = foot_steps(motion, poses, feet.left, in.frames, ground);
     in.right = foot_steps(motion, poses, feet.right, in.frames, ground);
+    in.left_gmd = gmd_track(motion, poses, feet.left, in.frames, ground);
+    in.right_gmd = gmd_track(motion, poses, feet.right, in.frames, ground);
     in.valid = true;
     return in;
 }
 
-SkatingSteps skating_of(const SkateInputs& in, double fps, const SkateParams& params) {
+SkatingSteps refined_of(const SkateInputs& in, const SkateParams& params) {
     if (!in.valid) return {};
-    return {box_filter_flags(raw_skating(in.left, in.right, fps, params), params.box_filter_frames),
-            box_filter_flags(raw_skating(in.right, in.left, fps, params), params.box_filter_frames)};
+    return {box_filter_flags(raw_skating(in.left, in.right, in.fps, params), params.box_filter_frames),
+            box_filter_flags(raw_skating(in.right, in.left, in.fps, params), params.box_filter_frames)};
+}
+
+SkatingSteps gmd_of(const SkateInputs& in, const SkateParams& params) {
+    if (!in.valid) return {};
+    const int window = gmd_average_window_frames(params.average_window_s, in.fps);
+    return {gmd_skating(in.left_gmd, in.fps, window, params), gmd_skating(in.right_gmd, in.fps, window, params)};
+}
+
+// Steps where `foot` skates while `other` stands (slower than stand_speed_m_s at that step).
+std::vector<bool> dragging(const std::vector<bool>& foot_skates, const FootTrack& other, double fps,
+                           const SkateParams& params) {
+    std::vector<bool> out(foot_skates.size(), false);
+    if (!other.valid) return out;
+    for (size_t t = 0; t < out.size(); ++t) out[t] = foot_skates[t] && other.travel_m[t] * fps < params.stand_speed_m_s;
+    return out;
+}
+
+SkatingSteps swing_drag_of(const SkateInputs& in, const SkatingSteps& gmd, const SkateParams& params) {
+    if (!in.valid) return {};
+    return {dragging(gmd.left, in.right_gmd, in.fps, params), dragging(gmd.right, in.left_gmd, in.fps, params)};
+}
+
+int either(const SkatingSteps& s) {
+    int n = 0;
+    for (size_t t = 0; t < s.left.size(); ++t) n += (s.left[t] || s.right[t]) ? 1 : 0;
+    return n;
 }
 
 }  // namespace
 
-SkatingSteps skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet, const SkateParams& params) {
-    return skating_of(skate_inputs(motion, poses, feet), motion.fps, params);
+int gmd_average_window_frames(double window_s, double fps) {
+    if (!(window_s > 0.0) || !(fps > 0.0) || !std::isfinite(window_s * fps)) return 1;
+    const double half = std::round((std::min(window_s * fps, 1e6) - 1.0) / 2.0);
+    return 2 * static_cast<int>(std::max(half, 0.0)) + 1;
+}
+
+SkatingSteps gmd_skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                               const SkateParams& params) {
+    return gmd_of(skate_inputs(motion, poses, feet), params);
+}
+
+SkatingSteps swing_drag_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                              const SkateParams& params) {
+    const SkateInputs in = skate_inputs(motion, poses, feet);
+    return swing_drag_of(in, gmd_of(in, params), params);
+}
+
+SkatingSteps refined_skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                                   const SkateParams& params) {
+    return refined_of(skate_inputs(motion, poses, feet), params);
 }
 
 FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet,
@@ -241,13 +346,19 @@ FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const
     FootSkate out;
     const SkateInputs in = skate_inputs(motion, poses, feet);
     if (!in.valid) return out;
-    const SkatingSteps skating = skating_of(in, motion.fps, params);
     const double steps = double(in.frames - 1);
-    for (size_t t = 0; t < skating.left.size(); ++t)
-        out.skating_frames += (skating.left[t] || skating.right[t]) ? 1 : 0;
+    const SkatingSteps gmd = gmd_of(in, params);
+    out.skating_frames = either(gmd);
     out.ratio = out.skating_frames / steps;
-    out.left_ratio = count_true(skating.left) / steps;
-    out.right_ratio = count_true(skating.right) / steps;
+    out.left_ratio = count_true(gmd.left) / steps;
+    out.right_ratio = count_true(gmd.right) / steps;
+    out.swing_drag_frames = either(swing_drag_of(in, gmd, params));
+    out.swing_drag_ratio = out.swing_drag_frames / steps;
+    const SkatingSteps refined = refined_of(in, params);
+    out.refined_skating_frames = either(refined);
+    out.refined_ratio = out.refined_skating_frames / steps;
+    out.left_refined_ratio = count_true(refined.left) / steps;
+    out.right_refined_ratio = count_true(refined.right) / steps;
     out.left_sliding_mm = weighted_sliding_m(in.left, params) / double(in.frames) * 1000.0;
     out.right_sliding_mm = weighted_sliding_m(in.right, params) / double(in.frames) * 1000.0;
     out.sliding_mm = out.left_sliding_mm + out.right_sliding_mm;

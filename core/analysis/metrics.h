@@ -16,45 +16,77 @@
 
 namespace motex {
 
-// Foot skate (thresholds in metres, converted with motion.unit).
+// Foot skate, three figures (thresholds in metres and seconds, converted with motion.unit and
+// motion.fps, so a clip in centimetres at 120 fps reads like one in metres at 30 fps).
+//
+// GMD foot-skate ratio (Guided Motion Diffusion, Karunratanakul et al. 2023, the
+// calculate_skating_ratio of their evaluation code), exactly: per step t -> t+1 and foot, the
+// foot joint is in contact when it is below contact_height_m at both frames, and skates when in
+// contact and its horizontal speed |p[t+1] - p[t]| * fps exceeds skate_speed_m_s both at that
+// step and averaged over a centred window of steps (zeros beyond the ends, as their
+// uniform_filter1d in 'constant' mode). ratio = steps where either foot skates / (T - 1). No
+// exceptions: a swing foot that travels along the floor counts.
+//   The foot joint: GMD takes SMPL's joints 10 and 11 ("left_foot", "right_foot"), which sit at
+//   the ball of the foot below the ankles (7, 8). motex's skeletons name that joint the toe
+//   (CMU "LeftToeBase", ASF "ltoes", Bandai "Toes_L", games-105 "lToeJoint": FootJoints::toe),
+//   so the toe stands for the foot; a skeleton without a toe falls back to its ankle.
+//   Heights are above estimate_ground_height (core/analysis/contacts.h): GMD's HumanML3D
+//   motions stand on y = 0, motex's files on whatever floor they were captured on.
+//   The window: GMD averages 5 frames at HumanML3D's 20 fps, 0.25 s; motex keeps the 0.25 s
+//   (average_window_s), as the odd number of frames nearest it at the motion's rate (5 at
+//   20 fps, 7 at 30 fps, 29 at 120 fps), so the figure does not depend on the frame rate.
+//
+// Swing-foot drag: steps where one foot skates by the GMD test while the other stands (its
+// horizontal speed at that step below stand_speed_m_s). The case motex's refined variant calls
+// stepping and GMD counts: a swing foot dragged along the floor past the standing one.
+//
+// Refined skate (motex's own variant, kept for comparison): per step the lower of ankle and toe,
+// under contact_height_m and faster than skate_speed_m_s at that frame, not stepping (a foot
+// faster than the other by more than the skate speed), the flags box-filtered (majority over
+// box_filter_frames). Sliding: the weighted slide 2 - 2^(h/H) of the same joint.
 struct SkateParams {
     double contact_height_m = 0.05;  // a foot joint this close to the ground counts as in contact
     double skate_speed_m_s = 0.5;    // ... and skates when it moves faster than this horizontally
-    int box_filter_frames = 5;       // the per-frame skating flag is box-filtered over this many frames
+    double average_window_s = 0.25;  // GMD's 5 frames at 20 fps
+    double stand_speed_m_s = 0.3;    // swing drag: the other foot stands below this speed
+    int box_filter_frames = 5;       // refined: the per-frame flag is box-filtered over this many frames
     double slide_height_m = 0.033;   // H of the sliding weight 2 - 2^(h/H) (0 above H)
 };
 
 struct FootSkate {
-    int skating_frames = 0;   // frames where either foot skates (after the box filter)
-    double ratio = 0.0;       // skating_frames / (T - 1)
-    double sliding_mm = 0.0;  // sum over frames and feet of horizontal travel x (2 - 2^(h/H)), / T x 1000
+    int skating_frames = 0;  // GMD: steps where either foot skates
+    double ratio = 0.0;      // GMD: skating_frames / (T - 1)
     double left_ratio = 0.0, right_ratio = 0.0;
+    int swing_drag_frames = 0;      // steps where one foot skates while the other stands
+    double swing_drag_ratio = 0.0;  // swing_drag_frames / (T - 1)
+    int refined_skating_frames = 0;
+    double refined_ratio = 0.0;  // motex's refined variant, refined_skating_frames / (T - 1)
+    double left_refined_ratio = 0.0, right_refined_ratio = 0.0;
+    double sliding_mm = 0.0;  // sum over frames and feet of horizontal travel x (2 - 2^(h/H)), / T x 1000
     double left_sliding_mm = 0.0, right_sliding_mm = 0.0;
 };
 
-// The foot-skate ratio and sliding of `motion` (poses = its forward kinematics). The ground
-// is estimate_ground_height (core/analysis/contacts.h). A motion of fewer than 2 frames
-// gives zeros.
-// Per step t-1 -> t and foot: the foot's lowest joint at frame t, the lower of ankle and toe
-// (a heel strike puts the ankle down first and a push-off leaves only the toe, and an ankle
-// alone stands some centimetres up with the sole flat, which would eat most of the 5 cm
-// band and all of H), at height h above the ground along motion.up_axis (metres), moving
-// d metres horizontally since frame t-1 (the same joint at both frames).
-//   skating: h < contact_height_m and d * fps > skate_speed_m_s; the per-step flags are
-//            box-filtered (majority over box_filter_frames), so one noisy frame neither
-//            starts nor breaks a skate. ratio = steps where either foot skates / (T - 1).
-//   sliding: sum over steps and feet of d * (2 - 2^(h/H)) for h <= H (0 above), / T x 1000:
-//            millimetres of weighted slide per frame.
+// The three skate figures of `motion` (poses = its forward kinematics). The ground is
+// estimate_ground_height. A motion of fewer than 2 frames gives zeros.
 FootSkate measure_foot_skate(const Motion& motion, const PoseTrack& poses, const Feet& feet,
                              const SkateParams& params = {});
 
-// The per-step flags behind measure_foot_skate (after the box filter): flags[t - 1] is the
-// step from frame t - 1 to t. What the foot cleanup pins besides the detected contacts.
+// Per-step flags of one figure: flags[t - 1] is the step from frame t - 1 to t.
 struct SkatingSteps {
     std::vector<bool> left, right;  // T - 1 entries each (empty below 2 frames)
 };
-SkatingSteps skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
-                           const SkateParams& params = {});
+// The GMD skating steps of each foot (what the foot cleanup pins besides the detected contacts).
+SkatingSteps gmd_skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                               const SkateParams& params = {});
+// The swing-drag steps of each foot: that foot skates (GMD) while the other stands.
+SkatingSteps swing_drag_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                              const SkateParams& params = {});
+// The refined variant's steps (after its box filter).
+SkatingSteps refined_skating_steps(const Motion& motion, const PoseTrack& poses, const Feet& feet,
+                                   const SkateParams& params = {});
+
+// The odd window of steps GMD's average spans at `fps` (at least 1).
+int gmd_average_window_frames(double window_s, double fps);
 
 // ---------------------------------------------------------------------------------------
 // Smoothness, coverage, novelty, strides, and compute_metrics over all of them.

@@ -15,9 +15,15 @@ nlohmann::json metrics_json(const FootSkate& skate) {
     return {
         {"foot_skate_ratio", skate.ratio},
         {"skating_frames", skate.skating_frames},
-        {"foot_sliding_mm", skate.sliding_mm},
         {"left_foot_skate_ratio", skate.left_ratio},
         {"right_foot_skate_ratio", skate.right_ratio},
+        {"swing_foot_drag_ratio", skate.swing_drag_ratio},
+        {"swing_drag_frames", skate.swing_drag_frames},
+        {"foot_skate_refined_ratio", skate.refined_ratio},
+        {"refined_skating_frames", skate.refined_skating_frames},
+        {"left_foot_skate_refined_ratio", skate.left_refined_ratio},
+        {"right_foot_skate_refined_ratio", skate.right_refined_ratio},
+        {"foot_sliding_mm", skate.sliding_mm},
         {"left_foot_sliding_mm", skate.left_sliding_mm},
         {"right_foot_sliding_mm", skate.right_sliding_mm},
     };

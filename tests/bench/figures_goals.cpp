@@ -1,6 +1,6 @@
 // Prints how every synthesis method stands against the quality goals (issue "Synthesis quality
 // to the state of the art") on real walks: jerk against the input's, seams above the input's
-// 99th percentile, the GMD foot-skate ratio, and what the foot cleanup does to jerk. One row per
+// 99th percentile, the GMD foot-skate ratio, the swing-foot drag, and what the foot cleanup does to jerk. One row per
 // clip, method and cleanup, the worst over the seeds. It measures and prints; the tests judge.
 //
 //   figures_goals [--methods pixel,joint] [--seeds N] [--frames N] [--clip SUBSTRING]
@@ -36,7 +36,8 @@ const Clip kClips[] = {
 };
 
 // The goals: mean jerk <= 1.3x the input's, p99 <= 1.5x, at most 5% of seams above the input's
-// p99; the cleanup changes mean and p99 jerk by at most 5%; GMD skate at most the input's + 0.01.
+// p99; the cleanup changes mean and p99 jerk by at most 5%; GMD skate and swing-foot drag at most
+// the input's + 0.01.
 constexpr double kMeanJerkGoal = 1.3, kP99JerkGoal = 1.5, kSeamShareGoal = 0.05;
 constexpr double kCleanupJerkGoal = 1.05, kSkateMarginGoal = 0.01;
 
@@ -48,7 +49,7 @@ struct Options {
 };
 
 struct Worst {  // over the seeds of one clip, method and cleanup
-    double mean_ratio = 0, p99_ratio = 0, seam_share = 0, skate_excess = -1;
+    double mean_ratio = 0, p99_ratio = 0, seam_share = 0, skate_excess = -1, drag_excess = -1;
     double cleanup_mean = 0, cleanup_p99 = 0;  // after / before cleanup (cleanup rows only)
     double ms = 0;
     int failures = 0;
@@ -116,19 +117,22 @@ void account(Worst& w, const MotionMetrics& in, const MotionMetrics& out) {
     w.mean_ratio = std::max(w.mean_ratio, out.jerk.mean_m_s3 / in.jerk.mean_m_s3);
     w.p99_ratio = std::max(w.p99_ratio, out.jerk.p99_m_s3 / in.jerk.p99_m_s3);
     w.seam_share = std::max(w.seam_share, seam_share_above(out));
-    if (in.skate && out.skate) w.skate_excess = std::max(w.skate_excess, out.skate->ratio - in.skate->ratio);
+    if (in.skate && out.skate) {
+        w.skate_excess = std::max(w.skate_excess, out.skate->ratio - in.skate->ratio);
+        w.drag_excess = std::max(w.drag_excess, out.skate->swing_drag_ratio - in.skate->swing_drag_ratio);
+    }
 }
 
 bool meets(const Worst& w, bool cleanup) {
     const bool jerk = w.mean_ratio <= kMeanJerkGoal && w.p99_ratio <= kP99JerkGoal && w.seam_share <= kSeamShareGoal;
     if (!cleanup) return jerk;
-    return jerk && w.skate_excess <= kSkateMarginGoal && w.cleanup_mean <= kCleanupJerkGoal &&
-           w.cleanup_p99 <= kCleanupJerkGoal;
+    return jerk && w.skate_excess <= kSkateMarginGoal && w.drag_excess <= kSkateMarginGoal &&
+           w.cleanup_mean <= kCleanupJerkGoal && w.cleanup_p99 <= kCleanupJerkGoal;
 }
 
 void print_row(const Clip& clip, Method method, bool cleanup, const Worst& w, int seeds) {
-    std::printf("| %-14s | %-5s | %-3s | %5.2f | %5.2f | %5.3f | %+6.3f | ", clip.name, method_name(method),
-                cleanup ? "on" : "off", w.mean_ratio, w.p99_ratio, w.seam_share, w.skate_excess);
+    std::printf("| %-14s | %-5s | %-3s | %5.2f | %5.2f | %5.3f | %+6.3f | %+6.3f | ", clip.name, method_name(method),
+                cleanup ? "on" : "off", w.mean_ratio, w.p99_ratio, w.seam_share, w.skate_excess, w.drag_excess);
     if (cleanup)
         std::printf("%5.3f / %5.3f | ", w.cleanup_mean, w.cleanup_p99);
     else
@@ -183,11 +187,13 @@ int main(int argc, char** argv) {
     const Options o = parse_options(argc, argv);
     std::printf(
         "Worst over seeds 1-%d, %d frames. Goals: mean jerk <= %.1fx input, p99 <= %.1fx, seams above the "
-        "input's p99 <= %.0f%%; with cleanup also GMD skate <= input + %.2f and jerk after/before <= %.2f.\n\n",
+        "input's p99 <= %.0f%%; with cleanup also GMD skate and swing-foot drag <= input + %.2f and jerk after/before "
+        "<= %.2f.\n\n",
         o.seeds, o.frames, kMeanJerkGoal, kP99JerkGoal, kSeamShareGoal * 100, kSkateMarginGoal, kCleanupJerkGoal);
     std::printf(
         "| clip | method | cleanup | mean jerk / input | p99 / input | seams > p99 | skate - input | "
-        "cleanup jerk mean / p99 | ms | meets goals |\n|---|---|---|---|---|---|---|---|---|---|\n");
+        "swing drag - input | cleanup jerk mean / p99 | ms | meets goals "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Clip& clip : kClips)
         if (o.clip.empty() || std::string(clip.name).find(o.clip) != std::string::npos) measure_clip(clip, o);
     return 0;

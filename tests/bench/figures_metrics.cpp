@@ -1,6 +1,7 @@
-// Prints the quality metrics (core/analysis/metrics.h) of four real walks: foot skate ratio,
-// sliding, mean and 99th percentile jerk, and the time compute_metrics took. It measures and
-// prints, it does not judge (tests/test_metrics.cpp asserts the behaviour).
+// Prints the quality metrics (core/analysis/metrics.h) of five real walks: the GMD foot-skate
+// ratio, the swing-foot drag, motex's refined skate, sliding, the joints that stand for the feet, mean and 99th
+// percentile jerk, and the time compute_metrics took. It measures and prints, it does not judge (tests/test_metrics.cpp
+// asserts the behaviour).
 #include <cstdio>
 #include <string>
 
@@ -22,7 +23,12 @@ const Clip kClips[] = {
     {"cmu-bvh/pybvh/cmu_12_01_walk.bvh", "", true},
     {"bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh", "", false},
     {"cmu-amc/mocapPlayer/07_05-walk.amc", "cmu-amc/mocapPlayer/07-walk.asf", false},
+    {"bvh-dialects/games-105/walk_forward.bvh", "", false},
 };
+
+const char* joint_name(const Motion& motion, int joint) {
+    return joint >= 0 ? motion.skeleton.joints[size_t(joint)].name.c_str() : "-";
+}
 
 std::string mocap(const std::string& relative) { return std::string(MOTEX_MOCAP_DIR) + "/" + relative; }
 
@@ -45,8 +51,13 @@ int main() {
                         r.jerk.p99_m_s3, r.elapsed_ms);
             continue;
         }
-        std::printf("%s: skate %.4f sliding %.3f mm mean jerk %.0f p99 %.0f m/s^3, %.1f ms\n", clip.path,
-                    r.skate->ratio, r.skate->sliding_mm, r.jerk.mean_m_s3, r.jerk.p99_m_s3, r.elapsed_ms);
+        const Result<Feet> feet = find_feet(motion.skeleton);
+        std::printf(
+            "%s (%.0f fps, feet %s/%s): GMD skate %.4f swing drag %.4f refined skate %.4f sliding %.3f mm mean jerk "
+            "%.0f p99 %.0f m/s^3, %.1f ms\n",
+            clip.path, motion.fps, joint_name(motion, feet->left.toe), joint_name(motion, feet->right.toe),
+            r.skate->ratio, r.skate->swing_drag_ratio, r.skate->refined_ratio, r.skate->sliding_mm, r.jerk.mean_m_s3,
+            r.jerk.p99_m_s3, r.elapsed_ms);
     }
     return 0;
 }

@@ -14,6 +14,7 @@
 #include "core/io/motion_file.h"
 #include "core/root_motion.h"
 #include "core/synth/cleanup.h"
+#include "core/synth/synthesis.h"
 #include "support.h"
 
 using namespace motex;
@@ -240,18 +241,22 @@ AnkleMove ankle_move(const Motion& a, const Motion& b, const Feet& feet) {
 
 struct Expectation {
     Clip clip;
-    double ratio_fraction;   // after / before skate ratio at most this
+    double ratio_fraction;   // after / before refined skate ratio at most this
     double excess_fraction;  // sliding above the clean walk's, after / before, at most this
-    double pin_error_mm;     // the pinned joint's largest miss (ASF feet have 2 DOF: approximate)
+    double pin_error_mm;     // the pinned joint's largest miss: the low-pass of the leg changes
+                             // rounds a pin's ends (ASF feet have 2 DOF: approximate)
+    bool restored = false;   // the guards restore both legs (pins there would raise jerk or GMD skate)
 };
-// Measured (RelWithDebInfo, sine skate 6 cm / 0.8 s): 07_05 ratio 0.085 -> 0.025, sliding
-// 0.69 -> 0.26 mm (clean 0.27); Bandai 0.015 -> 0, 20.8 -> 11.8 mm (clean 11.5); games-105
-// 0.071 -> 0, 2.33 -> 1.90 mm (clean 1.02, whose own skate 0.030 -> 0 costs 0.09 mm of creep).
+// Measured (RelWithDebInfo, sine skate 6 cm / 0.8 s; GMD ratio, refined ratio, sliding):
+// 07_05 GMD 0.089 -> 0.039 (clean 0.041), sliding 0.69 -> 0.32 mm (clean 0.27), pin error
+// 13 mm; Bandai GMD 0.34 -> 0.20 (clean 0.29), 20.8 -> 12.8 mm (clean 11.5), pin error 21 mm.
 const Expectation kExpected[] = {
-    {kClips[0], 0.4, 0.1, 1e-6},
-    {kClips[1], 0.4, 0.1, 1e-6},
-    {kClips[2], 0.4, 0.1, 4.0},
-    {kClips[3], 0.4, 0.7, 1e-6},
+    {kClips[0], 0.4, 0.2, 25.0},
+    {kClips[1], 0.4, 0.2, 40.0},
+    {kClips[2], 0.4, 0.2, 40.0},
+    // games-105's 99 frames at 100 fps with the sine: no low-pass the guard tries keeps jerk within
+    // 4%, so both legs are restored and the walk is left as it was.
+    {kClips[3], 0.4, 0.7, 25.0, true},
 };
 
 }  // namespace
@@ -282,9 +287,24 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
                              << rep.left.reverted << rep.right.reverted << "; "
                              << 1000.0 * seconds / clean.frame_count() << " s per 1000 frames");
 
-            SECTION("skate goes far down, never up") {
+            SECTION("restored by the guards: left exactly as it was") {
+                if (e.restored) {
+                    CHECK(rep.left.reverted);
+                    CHECK(rep.right.reverted);
+                    CHECK(cleaned.frames == skating.frames);
+                    CHECK(rep.after.ratio == rep.before.ratio);
+                }
+            }
+            if (e.restored) continue;
+            SECTION("skate goes far down, never up, and jerk stays within 5%") {
                 CHECK(rep.before.ratio > 0.01);
-                CHECK(rep.after.ratio <= e.ratio_fraction * rep.before.ratio);
+                CHECK(rep.before.refined_ratio > 0.01);
+                CHECK(rep.after.refined_ratio <= e.ratio_fraction * rep.before.refined_ratio);
+                // The goal against the clean walk: GMD skate and swing-foot drag at most +0.01.
+                CHECK(rep.after.ratio <= rc->before.ratio + 0.01);
+                CHECK(rep.after.swing_drag_ratio <= rc->before.swing_drag_ratio + 0.01);
+                CHECK(rep.jerk_mean_ratio <= 1.05);
+                CHECK(rep.jerk_p99_ratio <= 1.05);
                 CHECK(rep.after.sliding_mm <= rep.before.sliding_mm);
                 CHECK(rep.after.sliding_mm - rc->before.sliding_mm <=
                       e.excess_fraction * (rep.before.sliding_mm - rc->before.sliding_mm));
@@ -314,6 +334,8 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
                 CleanupParams heel_only;
                 heel_only.pin_toes = false;
                 heel_only.never_worse = false;
+                heel_only.smoothing_seconds = 0.0;  // no low-pass: the pins hold exactly
+                heel_only.max_jerk_ratio = 1e9;
                 Motion pinned = skating;
                 REQUIRE(cleanup_feet(pinned, heel_only));
                 CHECK(worst_contact_drift_mm(skating, skating, feet, heel_only.contacts) > 50.0);
@@ -321,6 +343,9 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
             }
             SECTION("a clean walk stays nearly unchanged and no worse") {
                 CHECK(rc->after.ratio <= rc->before.ratio);
+                CHECK(rc->after.swing_drag_ratio <= rc->before.swing_drag_ratio + 0.01);
+                CHECK(rc->jerk_mean_ratio <= 1.05);
+                CHECK(rc->jerk_p99_ratio <= 1.05);
                 // never_worse trades creep for skating frames only: with no fewer, no more creep.
                 if (rc->after.ratio >= rc->before.ratio) CHECK(rc->after.sliding_mm <= rc->before.sliding_mm);
                 // Real planted feet still roll a few centimetres; pinning them moves the ankle
@@ -335,6 +360,36 @@ TEST_CASE("cleanup pins skating feet on real walks", "[cleanup]") {
                 Motion again = skating;
                 REQUIRE(cleanup_feet(again));
                 CHECK(again.frames == cleaned.frames);
+            }
+        }
+    }
+}
+
+TEST_CASE("cleanup of synthesized walks adds no jerk and no skate (07_05 at 120 fps, Bandai at 30 fps)", "[cleanup]") {
+    for (const Clip& clip : {kClips[0], kClips[1]}) {
+        const Motion input = load(clip.path, clip.asf);
+        for (Method method : {Method::Patch, Method::Tile}) {
+            DYNAMIC_SECTION(clip.path << " " << method_name(method)) {
+                SynthesisSettings settings;
+                settings.method = method;
+                settings.frames = 1200;
+                settings.seed = 1;
+                Result<SynthesisResult> r = synthesize({input}, settings);
+                REQUIRE(r);
+                Motion cleaned = r->motion;
+                Result<CleanupReport> rep = cleanup_feet(cleaned);
+                REQUIRE(rep);
+                WARN(clip.path << " " << method_name(method) << ": GMD " << rep->before.ratio << " -> "
+                               << rep->after.ratio << ", swing drag " << rep->before.swing_drag_ratio << " -> "
+                               << rep->after.swing_drag_ratio << ", jerk x" << rep->jerk_mean_ratio << " / x"
+                               << rep->jerk_p99_ratio);
+                CHECK(rep->jerk_mean_ratio <= 1.05);
+                CHECK(rep->jerk_p99_ratio <= 1.05);
+                CHECK(rep->after.ratio <= rep->before.ratio);
+                CHECK(rep->after.swing_drag_ratio <= rep->before.swing_drag_ratio + 0.01);
+                const Jerk before = measure_jerk(forward_kinematics(r->motion), input.fps, input.unit.metres_per_unit);
+                const Jerk after = measure_jerk(forward_kinematics(cleaned), input.fps, input.unit.metres_per_unit);
+                CHECK(after.mean_m_s3 / before.mean_m_s3 == Approx(rep->jerk_mean_ratio));
             }
         }
     }

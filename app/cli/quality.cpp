@@ -26,6 +26,9 @@ nlohmann::json cleanup_json(const CleanupReport& report) {
     };
     return {{"before", metrics_json(report.before)},
             {"after", metrics_json(report.after)},
+            {"jerk_mean_ratio", report.jerk_mean_ratio},
+            {"jerk_p99_ratio", report.jerk_p99_ratio},
+            {"smoothing_s", report.smoothing_seconds},
             {"left", foot(report.left)},
             {"right", foot(report.right)}};
 }

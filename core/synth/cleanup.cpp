@@ -42,10 +42,11 @@ FootPins pins_from_contacts(std::vector<bool> contacts, int frames) {
 Vec3 up_vector(UpAxis up) { return up == UpAxis::Z ? Vec3(0.0, 0.0, 1.0) : Vec3(0.0, 1.0, 0.0); }
 Vec3 horizontal(const Vec3& v, const Vec3& up) { return v - glm::dot(v, up) * up; }
 
-// Cubic ease: the pin fades with zero velocity at both ends of a blend.
+// Quintic ease: the pin fades with zero velocity and acceleration at both ends of a blend, so
+// the blend adds no step in acceleration (the cubic's) for jerk to see.
 double smooth(double x) {
     x = std::clamp(x, 0.0, 1.0);
-    return x * x * (3.0 - 2.0 * x);
+    return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
 }
 
 std::vector<Interval> runs_of(const std::vector<bool>& flags, bool value) {
@@ -154,6 +155,47 @@ void plan_gap(const Interval& gap, int frames, int blend, FootPlan& plan) {
         }
         plan.shift[size_t(t)] = shift;
         plan.active[size_t(t)] = glm::dot(shift, shift) > 0.0 ? 1 : 0;
+    }
+}
+
+// A Gaussian of `sigma_frames` (3 sigma wide), normalized; empty below a frame.
+std::vector<double> gaussian_kernel(double sigma_frames) {
+    const int radius = static_cast<int>(std::ceil(3.0 * sigma_frames));
+    if (!(sigma_frames > 0.0) || radius < 1) return {};
+    std::vector<double> kernel(size_t(2 * radius + 1));
+    double total = 0.0;
+    for (int k = -radius; k <= radius; ++k)
+        total += kernel[size_t(k + radius)] = std::exp(-0.5 * double(k * k) / (sigma_frames * sigma_frames));
+    for (double& w : kernel) w /= total;
+    return kernel;
+}
+
+// Low-passes what the cleanup changed in the leg channels of `feet` (the difference from
+// `original`, wrapped to a half turn), ends clamped. Whatever the pins, blends and IK add
+// faster than the kernel (a corner where a pin starts, ends or passes from heel to toe, the
+// soft IK's lift on a straight leg) is taken out, so the result is no jerkier than its input
+// there; a pin held for longer than the kernel keeps its place to a few millimetres.
+void low_pass_leg_changes(const Motion& original, const Feet& feet, double sigma_frames, Motion& motion) {
+    const std::vector<double> kernel = gaussian_kernel(sigma_frames);
+    const int n = motion.frame_count(), radius = static_cast<int>(kernel.size()) / 2;
+    if (kernel.empty() || n < 2) return;
+    std::vector<double> change(static_cast<size_t>(n));
+    for (const FootJoints& foot : {feet.left, feet.right}) {
+        for (int j : {foot.hip, foot.knee, foot.ankle}) {
+            const Joint& joint = motion.skeleton.joints[size_t(j)];
+            for (size_t c = 0; c < joint.channels.size(); ++c) {
+                if (!is_rotation(joint.channels[c])) continue;
+                const Eigen::Index col = joint.first_column + Eigen::Index(c);
+                for (int t = 0; t < n; ++t)
+                    change[size_t(t)] = std::remainder(motion.frames(t, col) - original.frames(t, col), 360.0);
+                for (int t = 0; t < n; ++t) {
+                    double sum = 0.0;
+                    for (int k = -radius; k <= radius; ++k)
+                        sum += kernel[size_t(k + radius)] * change[size_t(std::clamp(t + k, 0, n - 1))];
+                    motion.frames(t, col) = original.frames(t, col) + sum;
+                }
+            }
+        }
     }
 }
 
@@ -360,9 +402,61 @@ bool pin_skating_steps(FootPins& pins, const std::vector<bool>& skating, int rea
 // toe round the pinned heel; once the pins around it are in, the result's own skating shows
 // where. Each round pins those steps too and plans again from the input, until none is new.
 constexpr int kCleanupRounds = 4;
+// Attempts of the jerk guard: each doubles the low-pass of the shifts.
+constexpr int kJerkAttempts = 3;
 // The passes over the whole motion a RunControl steps through: the input's analysis, per
-// round the two feet and the check of the result, the final measure.
-constexpr int kCleanupPasses = 2 + 3 * kCleanupRounds;
+// attempt and round the two feet and the check of the result, the final measure.
+constexpr int kCleanupPasses = 2 + kJerkAttempts * 3 * kCleanupRounds;
+
+// The steps a pin fixes: the refined variant's skating, which leaves a swing foot dragged past
+// a standing one (stepping) to move: pinning a swing foot would stop the step.
+SkatingSteps steps_to_pin(const Motion& motion, const PoseTrack& poses, const Feet& feet, const SkateParams& params) {
+    return refined_skating_steps(motion, poses, feet, params);
+}
+
+struct CleanupRun {
+    const Motion& original;
+    const PoseTrack& poses;
+    const Feet& feet;
+    const CleanupParams& params;
+    FootPins left_pins, right_pins;  // the input's contacts and refined skating steps
+};
+
+struct Pinned {
+    FootPlan left, right;
+    PoseTrack cleaned;
+    FootCleanup left_report, right_report;
+};
+
+// Plans and applies both feet from the input, round after round pinning what the result
+// still skates, at one low-pass of the shifts. False when `next_pass` says stop.
+template <class NextPass>
+bool pin_feet(const CleanupRun& run, double smoothing_seconds, Motion& motion, Pinned& out, NextPass&& next_pass) {
+    FootPins left_pins = run.left_pins, right_pins = run.right_pins;
+    for (int round = 0; round < kCleanupRounds; ++round) {
+        motion.frames = run.original.frames;
+        out.left_report = out.right_report = FootCleanup{};
+        out.left = plan_foot(run.original, run.poses, run.feet.left, left_pins, run.params);
+        apply_plan(run.poses, run.feet.left, out.left, run.params.keep_foot_orientation, motion, out.left_report);
+        if (!next_pass()) return false;
+        out.right = plan_foot(run.original, run.poses, run.feet.right, right_pins, run.params);
+        apply_plan(run.poses, run.feet.right, out.right, run.params.keep_foot_orientation, motion, out.right_report);
+        low_pass_leg_changes(run.original, run.feet, smoothing_seconds * run.original.fps, motion);
+        if (!next_pass()) return false;
+        out.cleaned = forward_kinematics(motion);
+        const SkatingSteps left_over = steps_to_pin(motion, out.cleaned, run.feet, run.params.skate);
+        const int reach = run.params.skate.box_filter_frames / 2;
+        const bool changed_left = pin_skating_steps(left_pins, left_over.left, reach, run.params.pin_toes);
+        const bool changed_right = pin_skating_steps(right_pins, left_over.right, reach, run.params.pin_toes);
+        if (!next_pass()) return false;
+        if (!changed_left && !changed_right) break;
+    }
+    return true;
+}
+
+bool jerk_within(const Jerk& after, const Jerk& before, double max_ratio) {
+    return after.mean_m_s3 <= max_ratio * before.mean_m_s3 && after.p99_m_s3 <= max_ratio * before.p99_m_s3;
+}
 
 }  // namespace
 
@@ -388,34 +482,34 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     };
     const PoseTrack poses = forward_kinematics(original);
     const FootContacts contacts = detect_contacts(original, poses, *feet, params.contacts);
-    const SkatingSteps input_skating = skating_steps(original, poses, *feet, params.skate);
-    FootPins left_pins = pins_from_contacts(contacts.left, original.frame_count());
-    FootPins right_pins = pins_from_contacts(contacts.right, original.frame_count());
-    pin_skating_steps(left_pins, input_skating.left, 0, false);
-    pin_skating_steps(right_pins, input_skating.right, 0, false);
+    const SkatingSteps input_skating = steps_to_pin(original, poses, *feet, params.skate);
+    CleanupRun run{original,
+                   poses,
+                   *feet,
+                   params,
+                   pins_from_contacts(contacts.left, original.frame_count()),
+                   pins_from_contacts(contacts.right, original.frame_count())};
+    pin_skating_steps(run.left_pins, input_skating.left, 0, false);
+    pin_skating_steps(run.right_pins, input_skating.right, 0, false);
     CleanupReport report;
     report.before = measure_foot_skate(original, poses, *feet, params.skate);
+    const Jerk jerk_before = measure_jerk(poses, original.fps, original.unit.metres_per_unit);
     if (!next_pass()) return cancelled_error();
 
-    FootPlan left, right;
-    PoseTrack cleaned;
-    for (int round = 0; round < kCleanupRounds; ++round) {
-        motion.frames = original.frames;
-        report.left = report.right = FootCleanup{};
-        left = plan_foot(original, poses, feet->left, left_pins, params);
-        apply_plan(poses, feet->left, left, params.keep_foot_orientation, motion, report.left);
-        if (!next_pass()) return cancelled_error();
-        right = plan_foot(original, poses, feet->right, right_pins, params);
-        apply_plan(poses, feet->right, right, params.keep_foot_orientation, motion, report.right);
-        if (!next_pass()) return cancelled_error();
-        cleaned = forward_kinematics(motion);
-        const SkatingSteps left_over = skating_steps(motion, cleaned, *feet, params.skate);
-        const int reach = params.skate.box_filter_frames / 2;
-        const bool changed_left = pin_skating_steps(left_pins, left_over.left, reach, params.pin_toes);
-        const bool changed_right = pin_skating_steps(right_pins, left_over.right, reach, params.pin_toes);
-        if (!next_pass()) return cancelled_error();
-        if (!changed_left && !changed_right) break;
+    // The jerk guard: pins whose blends raise jerk beyond max_jerk_ratio are low-passed more.
+    Pinned pinned;
+    bool smooth_enough = false;
+    double smoothing = std::max(params.smoothing_seconds, 0.0), smoothing_used = smoothing;
+    for (int attempt = 0; attempt < kJerkAttempts && !smooth_enough; ++attempt, smoothing *= 2.0) {
+        smoothing_used = smoothing;
+        if (!pin_feet(run, smoothing, motion, pinned, next_pass)) return cancelled_error();
+        smooth_enough = jerk_within(measure_jerk(pinned.cleaned, original.fps, original.unit.metres_per_unit),
+                                    jerk_before, params.max_jerk_ratio);
+        if (smoothing == 0.0) smoothing = 0.5 / original.fps;
     }
+    report.left = pinned.left_report;
+    report.right = pinned.right_report;
+    PoseTrack& cleaned = pinned.cleaned;
     report.after = measure_foot_skate(motion, cleaned, *feet, params.skate);
     if (params.never_worse) {
         report.left.reverted = worse(report.after.left_ratio, report.before.left_ratio, report.after.left_sliding_mm,
@@ -428,7 +522,10 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
             cleaned = forward_kinematics(motion);
             report.after = measure_foot_skate(motion, cleaned, *feet, params.skate);
         }
-        if (worse(report.after.ratio, report.before.ratio, report.after.sliding_mm, report.before.sliding_mm)) {
+        const bool jerkier = !jerk_within(measure_jerk(cleaned, original.fps, original.unit.metres_per_unit),
+                                          jerk_before, params.max_jerk_ratio);
+        if (jerkier ||
+            worse(report.after.ratio, report.before.ratio, report.after.sliding_mm, report.before.sliding_mm)) {
             restore_leg(original, feet->left, motion);
             restore_leg(original, feet->right, motion);
             report.left.reverted = report.right.reverted = true;
@@ -436,8 +533,12 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
             report.after = report.before;
         }
     }
-    report.left.max_pin_error_mm = report.left.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, left);
-    report.right.max_pin_error_mm = report.right.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, right);
+    const Jerk jerk_after = measure_jerk(cleaned, original.fps, original.unit.metres_per_unit);
+    report.jerk_mean_ratio = jerk_before.mean_m_s3 > 0.0 ? jerk_after.mean_m_s3 / jerk_before.mean_m_s3 : 1.0;
+    report.jerk_p99_ratio = jerk_before.p99_m_s3 > 0.0 ? jerk_after.p99_m_s3 / jerk_before.p99_m_s3 : 1.0;
+    report.smoothing_seconds = report.left.reverted && report.right.reverted ? 0.0 : smoothing_used;
+    report.left.max_pin_error_mm = report.left.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, pinned.left);
+    report.right.max_pin_error_mm = report.right.reverted ? 0.0 : max_pin_error_mm(motion, cleaned, pinned.right);
     if (control && !control->step(kCleanupPasses, kCleanupPasses)) {
         motion.frames = original.frames;
         return cancelled_error();

@@ -1,10 +1,14 @@
 #pragma once
 // Foot-skate cleanup (DESIGN.md "Analysis": lock planted feet with leg IK; issue "Synthesis
 // engine", Foot cleanup). The paper (Sec. 5, 6) leaves its synthesized walks with sliding feet
-// and calls for a post-processing step; this is it. Contacts come from detect_contacts; in
+// and calls for a post-processing step; this is it. Contacts come from detect_contacts (with the
+// steps the refined skate flags: a swing foot dragged past a standing one is not pinned, which
+// would stop the step); in
 // each contact the foot is pinned horizontally (heel, then toe once the heel lifts), the pin
 // is blended in and out, and two-bone leg IK writes the hip and knee (and ankle) rotation
-// channels back. Only those channels of the two legs change; the pelvis never moves, so where
+// channels back; the changes to those channels are low-passed over smoothing_seconds, and a jerk
+// guard doubles that until mean and 99th-percentile jerk are within max_jerk_ratio of the
+// input's ("cleanup that adds nothing"). Only those channels of the two legs change; the pelvis never moves, so where
 // a straight leg cannot reach its pin the ankle rises a few millimetres instead (soft IK).
 #include "core/analysis/contacts.h"
 #include "core/analysis/feet.h"
@@ -31,7 +35,14 @@ struct CleanupParams {
     // Frames over which a pin fades in before and out after each contact; -1: about
     // blend_seconds at the motion's rate. Gaps shorter than two blends are crossed smoothly.
     int blend_frames = -1;
-    double blend_seconds = 0.15;
+    double blend_seconds = 0.25;
+    // The shifts of each foot are low-passed by a Gaussian of this many seconds (seconds, not
+    // frames: a 30 fps walk has a quarter of a 120 fps one's frames per blend), so that pins
+    // start and end without an acceleration spike.
+    double smoothing_seconds = 0.03;
+    // The jerk guard: while the result's mean or 99th-percentile jerk exceeds this times the
+    // input's, the low-pass doubles (three attempts); never_worse then restores both legs.
+    double max_jerk_ratio = 1.04;
     // Once the ankle rises this far (metres) above its lowest point in the contact while the
     // toe exists, the toe becomes the pinned point (heel-off, push-off roll).
     double heel_lift_m = 0.02;
@@ -39,8 +50,9 @@ struct CleanupParams {
     // ankle; false pins the ankle through every contact.
     bool pin_toes = true;
     bool keep_foot_orientation = true;  // rewrite the ankle so the foot keeps its input world rotation
-    // Restore a foot's channels when the cleanup measures that foot's skate ratio worse than
-    // the input's, or the same ratio with more sliding (the issue: "no worse than its input").
+    // Restore a foot's channels when the cleanup measures that foot's GMD skate ratio worse than
+    // the input's, or the same ratio with more sliding, and both legs when the jerk guard
+    // failed (the issue: "no worse than its input", "cleanup that adds nothing").
     bool never_worse = true;
 };
 
@@ -55,15 +67,19 @@ struct FootCleanup {
 
 struct CleanupReport {
     FootCleanup left, right;
-    FootSkate before;  // measure_foot_skate of the input
-    FootSkate after;   // ... and of the result
+    FootSkate before;                // measure_foot_skate of the input (GMD skate, swing-foot drag, refined skate)
+    FootSkate after;                 // ... and of the result
+    double jerk_mean_ratio = 1.0;    // the result's mean jerk / the input's (at most max_jerk_ratio unless reverted)
+    double jerk_p99_ratio = 1.0;     // the same for the 99th percentile
+    double smoothing_seconds = 0.0;  // the low-pass the jerk guard settled on (0 when both legs were restored)
 };
 
 // Cleans the foot skate of `motion` in place and reports what it did. Fails (leaving `motion`
 // untouched) when the motion has no frames, a non-positive frame rate or unit, feet that
 // find_feet cannot find, or a leg without a hip and knee with rotation channels above the
 // ankle. Deterministic; no randomness. Cost: two to five FK passes (each round pins what the
-// previous one left skating) plus one per reverted foot. `control`, when given, is stepped
+// previous one left skating) per attempt of the jerk guard (one to three), plus one per
+// reverted foot. `control`, when given, is stepped
 // once per pass of a foot or of the check; a cancel returns cancelled_error() and leaves
 // `motion` untouched.
 Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params = {}, RunControl* control = nullptr);

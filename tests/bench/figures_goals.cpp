@@ -166,6 +166,7 @@ void measure_clip(const Clip& clip, const Options& o) {
                 std::fprintf(stderr, "%s %s seed %d: %s\n", clip.name, method_name(method), seed,
                              (!before ? before.error() : after.error()).to_string().c_str());
                 ++plain.failures;
+                ++cleaned.failures;
                 continue;
             }
             const MotionMetrics b = output_metrics(*input, *before), a = output_metrics(*input, *after);

@@ -106,9 +106,10 @@ TEST_CASE("batch over 3 real clips and a broken one: 3 outputs, 4 CSV lines, exi
         CHECK(std::stod(f[static_cast<size_t>(rss)]) > 1.0);
         CHECK(std::stod(f[static_cast<size_t>(peak)]) >= std::stod(f[static_cast<size_t>(rss)]));
         if (i < 3) {
-            // A patch walk reproduces most of its input, and real walks barely skate.
+            // A patch walk reproduces most of its input, and skates (GMD) about as much as real
+            // walks do: their toes pass under 5 cm at speed (07_05 0.04, Bandai 0.29).
             CHECK(std::stod(f[static_cast<size_t>(coverage)]) > 0.5);
-            CHECK(std::stod(f[static_cast<size_t>(skate)]) < 0.2);
+            CHECK(std::stod(f[static_cast<size_t>(skate)]) < 0.35);
         }
     }
     CHECK(rows[4].find("expected") != std::string::npos);

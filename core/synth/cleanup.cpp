@@ -402,8 +402,8 @@ bool pin_skating_steps(FootPins& pins, const std::vector<bool>& skating, int rea
 // toe round the pinned heel; once the pins around it are in, the result's own skating shows
 // where. Each round pins those steps too and plans again from the input, until none is new.
 constexpr int kCleanupRounds = 4;
-// Attempts of the jerk guard: each doubles the low-pass of the shifts.
-constexpr int kJerkAttempts = 3;
+// Attempts of the jerk guard: exact pins, then a low-pass of the leg changes doubled each time.
+constexpr int kJerkAttempts = 4;
 // The passes over the whole motion a RunControl steps through: the input's analysis, per
 // attempt and round the two feet and the check of the result, the final measure.
 constexpr int kCleanupPasses = 2 + kJerkAttempts * 3 * kCleanupRounds;
@@ -499,13 +499,15 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     // The jerk guard: pins whose blends raise jerk beyond max_jerk_ratio are low-passed more.
     Pinned pinned;
     bool smooth_enough = false;
-    double smoothing = std::max(params.smoothing_seconds, 0.0), smoothing_used = smoothing;
-    for (int attempt = 0; attempt < kJerkAttempts && !smooth_enough; ++attempt, smoothing *= 2.0) {
-        smoothing_used = smoothing;
-        if (!pin_feet(run, smoothing, motion, pinned, next_pass)) return cancelled_error();
+    // Exact pins first (a jittery walk's pins take jitter out and lower jerk), then the low-pass
+    // of smoothing_seconds, doubled on each further attempt.
+    double smoothing_used = 0.0;
+    for (int attempt = 0; attempt < kJerkAttempts && !smooth_enough; ++attempt) {
+        smoothing_used =
+            attempt == 0 ? 0.0 : std::max(params.smoothing_seconds, 0.5 / original.fps) * (1 << (attempt - 1));
+        if (!pin_feet(run, smoothing_used, motion, pinned, next_pass)) return cancelled_error();
         smooth_enough = jerk_within(measure_jerk(pinned.cleaned, original.fps, original.unit.metres_per_unit),
                                     jerk_before, params.max_jerk_ratio);
-        if (smoothing == 0.0) smoothing = 0.5 / original.fps;
     }
     report.left = pinned.left_report;
     report.right = pinned.right_report;

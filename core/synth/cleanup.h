@@ -36,12 +36,13 @@ struct CleanupParams {
     // blend_seconds at the motion's rate. Gaps shorter than two blends are crossed smoothly.
     int blend_frames = -1;
     double blend_seconds = 0.25;
-    // The shifts of each foot are low-passed by a Gaussian of this many seconds (seconds, not
-    // frames: a 30 fps walk has a quarter of a 120 fps one's frames per blend), so that pins
-    // start and end without an acceleration spike.
+    // The jerk guard's first low-pass: a Gaussian of this many seconds over the changes of the
+    // leg channels (seconds, not frames: a 30 fps walk has a quarter of a 120 fps one's frames
+    // per blend), so that pins start and end without an acceleration spike.
     double smoothing_seconds = 0.03;
-    // The jerk guard: while the result's mean or 99th-percentile jerk exceeds this times the
-    // input's, the low-pass doubles (three attempts); never_worse then restores both legs.
+    // The jerk guard: exact pins first; while the result's mean or 99th-percentile jerk exceeds
+    // this times the input's, the leg changes are low-passed over smoothing_seconds, then twice
+    // and four times that; never_worse then restores both legs.
     double max_jerk_ratio = 1.04;
     // Once the ankle rises this far (metres) above its lowest point in the contact while the
     // toe exists, the toe becomes the pinned point (heel-off, push-off roll).
@@ -78,7 +79,7 @@ struct CleanupReport {
 // untouched) when the motion has no frames, a non-positive frame rate or unit, feet that
 // find_feet cannot find, or a leg without a hip and knee with rotation channels above the
 // ankle. Deterministic; no randomness. Cost: two to five FK passes (each round pins what the
-// previous one left skating) per attempt of the jerk guard (one to three), plus one per
+// previous one left skating) per attempt of the jerk guard (one to four), plus one per
 // reverted foot. `control`, when given, is stepped
 // once per pass of a foot or of the check; a cancel returns cancelled_error() and leaves
 // `motion` untouched.

@@ -500,14 +500,18 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     Pinned pinned;
     bool smooth_enough = false;
     // Exact pins first (a jittery walk's pins take jitter out and lower jerk), then the low-pass
-    // of smoothing_seconds, doubled on each further attempt.
+    // of smoothing_seconds, doubled on each further attempt, until one keeps jerk within bounds
+    // and leaves the GMD skate no worse.
     double smoothing_used = 0.0;
     for (int attempt = 0; attempt < kJerkAttempts && !smooth_enough; ++attempt) {
         smoothing_used =
             attempt == 0 ? 0.0 : std::max(params.smoothing_seconds, 0.5 / original.fps) * (1 << (attempt - 1));
         if (!pin_feet(run, smoothing_used, motion, pinned, next_pass)) return cancelled_error();
-        smooth_enough = jerk_within(measure_jerk(pinned.cleaned, original.fps, original.unit.metres_per_unit),
-                                    jerk_before, params.max_jerk_ratio);
+        const FootSkate attempt_skate = measure_foot_skate(motion, pinned.cleaned, *feet, params.skate);
+        smooth_enough =
+            jerk_within(measure_jerk(pinned.cleaned, original.fps, original.unit.metres_per_unit), jerk_before,
+                        params.max_jerk_ratio) &&
+            !worse(attempt_skate.ratio, report.before.ratio, attempt_skate.sliding_mm, report.before.sliding_mm);
     }
     report.left = pinned.left_report;
     report.right = pinned.right_report;

@@ -404,9 +404,10 @@ bool pin_skating_steps(FootPins& pins, const std::vector<bool>& skating, int rea
 constexpr int kCleanupRounds = 4;
 // Attempts of the jerk guard: exact pins, then a low-pass of the leg changes doubled each time.
 constexpr int kJerkAttempts = 4;
-// The passes over the whole motion a RunControl steps through: the input's analysis, per
-// attempt and round the two feet and the check of the result, the final measure.
-constexpr int kCleanupPasses = 2 + kJerkAttempts * 3 * kCleanupRounds;
+// The passes over the whole motion a RunControl steps through: the input's analysis, per round
+// the two feet and the check of the result, the final measure. Most cleanups take the guard's
+// first attempt; a further attempt's passes hold the progress just below the end.
+constexpr int kCleanupPasses = 2 + 3 * kCleanupRounds;
 
 // The steps a pin fixes: the refined variant's skating, which leaves a swing foot dragged past
 // a standing one (stepping) to move: pinning a swing foot would stop the step.
@@ -476,7 +477,7 @@ Result<CleanupReport> cleanup_feet(Motion& motion, const CleanupParams& params, 
     int passes = 0;
     // Whether to go on after one more pass; a cancelled cleanup leaves `motion` untouched.
     const auto next_pass = [&] {
-        if (!control || control->step(++passes, kCleanupPasses)) return true;
+        if (!control || control->step(std::min(++passes, kCleanupPasses - 1), kCleanupPasses)) return true;
         motion.frames = original.frames;
         return false;
     };

@@ -65,7 +65,7 @@ Eigen::MatrixXi tree_steps(const Skeleton& skeleton) {
 }
 
 SampleSearchParams search_params(const JointParams& p) {
-    return SampleSearchParams{p.frames, p.neighborhood, p.epsilon, p.max_run, p.seed};
+    return SampleSearchParams{p.frames, p.neighborhood, p.epsilon, p.max_run, p.seed, p.transition};
 }
 
 Status check_inputs(const std::vector<Texture>& inputs, const Skeleton& skeleton, const JointParams& p) {

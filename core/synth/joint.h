@@ -30,7 +30,8 @@ struct JointParams {
     int top_k = 0;            // correlation: keep the k largest RV per unit (itself included); 0 = all
     int physical_radius = 2;  // physical: units within this many tree steps
     double epsilon = 0.1;
-    int max_run = 0;  // consecutive input frames one unit may copy; 0 = half a second
+    int max_run = 0;                                // consecutive input frames one unit may copy; 0 = half a second
+    double transition = kDefaultTransitionSeconds;  // seconds a switch's offset decays over; 0 = none
     std::uint64_t seed = 1;
 };
 

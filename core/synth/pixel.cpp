@@ -18,7 +18,7 @@ namespace {
 using pixel_detail::NeighbourList;
 
 SampleSearchParams search_params(const PixelParams& p) {
-    return SampleSearchParams{p.frames, p.neighborhood, p.epsilon, p.max_run, p.seed};
+    return SampleSearchParams{p.frames, p.neighborhood, p.epsilon, p.max_run, p.seed, p.transition};
 }
 
 Status check_params(const std::vector<Texture>& inputs, const PixelParams& p) {
@@ -95,6 +95,10 @@ public:
     void write_sample(TextureMatrix& values, int t, int x, int row) override {
         values(t, x) = m_in.raw(row, x);
         m_zout(t, x) = m_in.z(row, x);
+    }
+
+    void sample_moved(const TextureMatrix& values, int t, int x) override {
+        m_zout(t, x) = (values(t, x) - m_in.mean(x)) * m_in.scale(x);
     }
 
     void describe(std::vector<std::string>& notes) const {

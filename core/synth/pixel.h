@@ -33,6 +33,7 @@ struct PixelParams {
     double epsilon = 0.1;      // candidates within (1 + epsilon) of the best are drawn from
     bool brute_force = false;  // scan every candidate with the definition above; same output as the fast path
     int max_run = 0;           // consecutive input frames one channel may copy; 0 = half a second
+    double transition = kDefaultTransitionSeconds;  // seconds a switch's offset decays over; 0 = none
     std::uint64_t seed = 1;
     // Threads for the fast path's distances (0 = the hardware's); the output is the same for any
     // count. 1 by default: on a loaded machine the per-frame hand-over costs more than it saves.

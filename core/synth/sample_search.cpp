@@ -1,6 +1,7 @@
 #include "core/synth/sample_search.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,8 @@ Status check_search_params(const SampleSearchParams& p, int top_k, int physical_
     if (top_k < 0) return engine_error("expected top_k >= 0");
     if (physical_radius < 0) return engine_error("expected physical_radius >= 0");
     if (p.max_run < 0) return engine_error("expected max_run >= 0");
+    if (!(p.transition >= 0.0 && p.transition <= kMaxTransitionSeconds))
+        return engine_error("expected a transition in [0, " + std::to_string(kMaxTransitionSeconds) + "] s");
     return Ok{};
 }
 
@@ -34,13 +37,26 @@ Status check_search_inputs(const std::vector<Texture>& inputs, int neighborhood)
     return Ok{};
 }
 
+namespace {
+
+std::vector<bool> angle_columns(const Texture& texture) {
+    std::vector<bool> angles;
+    for (const TextureColumn& c : texture.columns) angles.push_back(c.is_angle);
+    angles.resize(static_cast<std::size_t>(texture.column_count()), false);
+    return angles;
+}
+
+}  // namespace
+
 SampleSearch::SampleSearch(const std::vector<Texture>& inputs, std::vector<std::vector<int>> unit_columns,
                            const SampleSearchParams& params)
     : m_params(params),
       m_unit_columns(std::move(unit_columns)),
       m_units(static_cast<int>(m_unit_columns.size())),
       m_max_run(motex::run_limit(params.max_run, inputs.front().fps)),
+      m_transition(static_cast<int>(std::lround(params.transition * inputs.front().fps))),
       m_random(params.seed),
+      m_is_angle(angle_columns(inputs.front())),
       m_in(stack_inputs(inputs)),
       m_candidates(list_candidates(m_in, params.neighborhood)) {}
 
@@ -48,6 +64,7 @@ Result<MethodOutput> SampleSearch::run(SampleDistance& distance, RunControl& con
     const auto units = static_cast<std::size_t>(m_units);
     const int columns = static_cast<int>(m_in.raw.cols());
     m_out.values.resize(m_params.frames, columns);
+    if (m_transition > 0) m_samples.resize(m_params.frames, columns);
     // Every sample's provenance is written before the run ends, so none is set up front: a run
     // of the longest output cancelled early then frees pages it never touched (filling them
     // with -1 first made a cancel at the start take 60 ms to return).
@@ -56,6 +73,9 @@ Result<MethodOutput> SampleSearch::run(SampleDistance& distance, RunControl& con
     m_source.assign(units, -1);
     m_run.assign(units, 0);
     m_chosen.assign(units, -1);
+    m_switched.assign(units, false);
+    m_offset.assign(static_cast<std::size_t>(columns), OffsetDecay{});
+    m_offset_start.assign(static_cast<std::size_t>(columns), 0);
     m_guard.assign(units, ReplayGuard{});
     m_banned.assign(units, {0, 0});
     m_picks.of.resize(units);
@@ -65,7 +85,7 @@ Result<MethodOutput> SampleSearch::run(SampleDistance& distance, RunControl& con
         if (!control.step(t, m_params.frames)) return cancelled_error();
         ban_replays();
         std::fill(m_picks.every_allowed.begin(), m_picks.every_allowed.end(), false);
-        distance.find_picks(SearchFrame{t, m_banned, m_source, m_run}, m_picks);
+        distance.find_picks(SearchFrame{t, m_banned, m_source, m_verbatim}, m_picks);
         for (int u = 0; u < m_units; ++u) choose(u);
         commit_frame(distance, t);
     }
@@ -76,11 +96,13 @@ void SampleSearch::place_seed_block(SampleDistance& distance) {
     const int start = draw_seed_start(m_random, m_in, m_params.neighborhood);
     const int block = std::min(m_params.neighborhood, m_params.frames);
     for (int t = 0; t < block; ++t) {
-        distance.copy_seed_frame(m_out.values, t, start + t);
+        distance.copy_seed_frame(samples(), t, start + t);
+        if (m_transition > 0) m_out.values.row(t) = m_samples.row(t);
         for (int u = 0; u < m_units; ++u) set_provenance(t, u, start + t);
         distance.frame_written(t);
     }
     std::fill(m_run.begin(), m_run.end(), block);
+    m_verbatim = m_run;
     std::fill(m_source.begin(), m_source.end(), start + block - 1);
     m_out.notes.push_back("seed block: clip " + std::to_string(m_in.row_clip[start]) + " frame " +
                           std::to_string(m_in.frame_of(start)));
@@ -117,6 +139,7 @@ void SampleSearch::take(int u, int candidate) {
     const int source = m_source[u];
     const bool continues = source >= 0 && row == source + 1 && m_in.row_clip[row] == m_in.row_clip[source];
     m_run[u] = continues ? m_run[u] + 1 : 1;
+    m_switched[u] = !continues;
     if (!continues && source >= 0) m_jumped = true;
     m_chosen[u] = row;
 }
@@ -125,11 +148,45 @@ void SampleSearch::commit_frame(SampleDistance& distance, int t) {
     for (int u = 0; u < m_units; ++u) {
         m_source[u] = m_chosen[u];
         set_provenance(t, u, m_chosen[u]);
-        distance.write_sample(m_out.values, t, u, m_chosen[u]);
+        distance.write_sample(samples(), t, u, m_chosen[u]);
+        carry_offset(distance, t, u);
     }
     distance.frame_written(t);
     if (m_jumped) m_out.seams.push_back(t);
     m_jumped = false;
+}
+
+void SampleSearch::carry_offset(SampleDistance& distance, int t, int u) {
+    bool moved = false;
+    if (m_transition > 0)
+        for (int c : m_unit_columns[u]) {
+            if (m_switched[u]) start_offset(t, c, m_chosen[u]);
+            const double offset = m_offset[c].value(t - m_offset_start[c]);
+            m_out.values(t, c) = m_samples(t, c) + offset;
+            if (offset != 0.0) moved = true;
+        }
+    if (moved) distance.sample_moved(m_out.values, t, u);
+    m_verbatim[u] = moved ? 0 : m_switched[u] ? 1 : m_verbatim[u] + 1;
+}
+
+// The gap to continue is the output's past minus the new source's own past, placed where the
+// method wrote the new sample (joint writes rotations in the Euler branch nearest its previous
+// sample, so only differences of the input are taken from it).
+void SampleSearch::start_offset(int t, int column, int row) {
+    const TextureMatrix& out = m_out.values;
+    const double written = m_samples(t, column);
+    const int known = std::min({3, m_in.frame_of(row), t});
+    std::array<double, 3> gap{};
+    for (int i = 0; i < known; ++i)
+        gap[i] = out(t - 1 - i, column) - (written - (m_in.raw(row, column) - m_in.raw(row - 1 - i, column)));
+    const OffsetStart offset = continue_gap(gap, known);
+    // An angle gap of a quarter turn or more is no jump of the motion but two Euler angle sets
+    // of one rotation (joint near gimbal lock): carrying it would swing the joint around.
+    constexpr double kMaxAngleGap = 90.0;
+    const bool representation_gap =
+        m_is_angle[static_cast<std::size_t>(column)] && std::abs(offset.value) >= kMaxAngleGap;
+    m_offset[column] = representation_gap ? OffsetDecay{} : OffsetDecay(offset, m_transition);
+    m_offset_start[column] = t;
 }
 
 void SampleSearch::set_provenance(int t, int u, int row) {

@@ -20,6 +20,9 @@ namespace motex {
 constexpr int kMaxSynthesisFrames = 200000;
 constexpr int kMaxNeighborhood = 1000;
 constexpr int kMaxOverlapFrames = 2048;
+// The longest transition (seconds of a switch's offset decay) and the default one.
+constexpr double kMaxTransitionSeconds = 2.0;
+constexpr double kDefaultTransitionSeconds = 0.2;
 
 enum class Method { Pixel, Patch, Tile, Pca, Joint };
 enum class Weighting { Physical, Correlation };
@@ -41,6 +44,7 @@ struct SynthesisSettings {
     int physical_radius = 2;   // physical weighting: channels within this many columns
     double epsilon = 0.1;      // candidates within (1 + epsilon) of the best are drawn from
     bool brute_force = false;  // pixel: the brute-force scan (same output, for checking the fast path)
+    double transition = kDefaultTransitionSeconds;  // seconds a switch's offset decays over (0 = off)
 
     // patch, tile, pca joins (paper Sec. 3.2, 3.3)
     int overlap = 20;        // frames of overlap searched and cut in

@@ -43,7 +43,7 @@ Status check_clips(const std::vector<Motion>& clips) {
 }
 
 // The settings the two per-sample methods share (max_run and pixel's threads left at their
-// defaults).
+// defaults; the transition's seconds become frames at the input's rate in the search).
 template <class Params>
 Params per_sample_params(const SynthesisSettings& s) {
     Params p;
@@ -54,6 +54,7 @@ Params per_sample_params(const SynthesisSettings& s) {
     p.physical_radius = s.physical_radius;
     p.epsilon = s.epsilon;
     p.seed = s.seed;
+    p.transition = s.transition;
     return p;
 }
 

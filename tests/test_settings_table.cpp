@@ -129,7 +129,7 @@ void check_accepted(const Parameter& p, const std::string& text, const std::stri
 
 TEST_CASE("the table: names, defaults inside the ranges, lookup by name and alias", "[settings]") {
     const std::vector<Parameter>& table = synthesis_parameters();
-    CHECK(table.size() == 16);
+    CHECK(table.size() == 17);
     CHECK(validate(SynthesisSettings{}));
     for (const Parameter& p : table) {
         INFO(p.name);

@@ -7,10 +7,12 @@
 #include <thread>
 
 #include "cancel_support.h"
+#include "core/analysis/metrics.h"
 #include "core/analysis/novelty.h"
 #include "core/io/motion_file.h"
 #include "core/synth/pixel.h"
 #include "core/synth/settings.h"
+#include "core/synth/synthesis.h"
 #include "core/texture.h"
 #include "support.h"
 #include "synth_support.h"
@@ -58,7 +60,31 @@ PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
     PixelParams p;
     p.seed = seed;
     p.weighting = weighting;
+    p.transition = 0.0;  // the search's own choices, copied as they are; transitions are tested on their own
     return p;
+}
+
+// Jerk of a 1200-frame walk grown from 07_05 with `transition` seconds, seed 1, against the
+// input's: mean and 99th percentile as ratios, and the share of seams above the input's p99.
+struct JerkFigures {
+    double mean_ratio = 0.0, p99_ratio = 0.0, seams_above = 0.0;
+};
+
+JerkFigures walk_jerk(Method method, double transition) {
+    SynthesisSettings settings;
+    settings.method = method;
+    settings.transition = transition;
+    const Result<SynthesisResult> result = synthesize({walk_motion()}, settings);
+    REQUIRE(result.ok());
+    const MotionMetrics in = compute_metrics(walk_motion());
+    MetricsOptions options;
+    options.inputs = {&walk_motion()};
+    options.seam_frames = result->output.seams;
+    const MotionMetrics out = compute_metrics(result->motion, options);
+    const auto above =
+        std::count_if(out.seams.begin(), out.seams.end(), [](const SeamJerk& s) { return s.ratio > 1.0; });
+    return {out.jerk.mean_m_s3 / in.jerk.mean_m_s3, out.jerk.p99_m_s3 / in.jerk.p99_m_s3,
+            out.seams.empty() ? 0.0 : static_cast<double>(above) / static_cast<double>(out.seams.size())};
 }
 
 }  // namespace
@@ -309,4 +335,19 @@ TEST_CASE("pixel returns within 20 ms of a cancel", "[synth][pixel][cancel]") {
                                            << attempt.progress_at_cancel);
     });
     CHECK(best_ms < test::kCancelBoundMs);
+}
+
+TEST_CASE("pixel's transitions smooth the jumps of its channels", "[synth][pixel][transition]") {
+    const JerkFigures off = walk_jerk(Method::Pixel, 0.0);
+    const JerkFigures on = walk_jerk(Method::Pixel, kDefaultTransitionSeconds);
+    WARN("pixel jerk / input: mean " << off.mean_ratio << " -> " << on.mean_ratio << ", p99 " << off.p99_ratio << " -> "
+                                     << on.p99_ratio << ", seams above p99 " << off.seams_above << " -> "
+                                     << on.seams_above);
+    // Measured (seed 1): p99 6.45 -> 4.39 times the input's, mean 3.88 -> 4.45, seams above the
+    // input's p99 0.56 -> 0.59. The transitions remove the jumps (the p99), not the mean: every
+    // channel's own jerk is within 1.0-1.3 times the input's with them, but channels of one
+    // joint copied from different frames no longer cancel each other's motion as in the input,
+    // so the jerk grows along the chains (1.2x at the hips, 8x at the feet).
+    CHECK(on.p99_ratio < 0.9 * off.p99_ratio);
+    CHECK(on.mean_ratio < 5.0);
 }

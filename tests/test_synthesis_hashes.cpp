@@ -33,17 +33,20 @@ std::uint64_t fnv1a(const TextureMatrix& values) {
 struct ExpectedHash {
     Method method;
     std::uint64_t hash;
+    double transition = kDefaultTransitionSeconds;  // pixel and joint
 };
 
-// One line per method.
+// One line per method, and pixel and joint once more without transitions: transition 0 is
+// the search as it was before them, bit for bit.
 // Against the draws of libstdc++ 12's distributions before Random: patch, tile and pixel come
 // out the same (Random::index maps a 64-bit draw as uniform_int_distribution does there); pca
 // differs through its normals (Random::normal), joint through the coherence it now shares
 // with pixel.
 const ExpectedHash kExpected[] = {
-    {Method::Patch, 0x18461bb8ca1e8fa2ull}, {Method::Tile, 0xf7d0a9170876a84bull},
-    {Method::Pca, 0x522e7ac325be9aa8ull},   {Method::Pixel, 0x4cc56b81b62a5686ull},
-    {Method::Joint, 0x402835b6d5f3f692ull},
+    {Method::Patch, 0x18461bb8ca1e8fa2ull},      {Method::Tile, 0xf7d0a9170876a84bull},
+    {Method::Pca, 0x522e7ac325be9aa8ull},        {Method::Pixel, 0x4cc56b81b62a5686ull, 0.0},
+    {Method::Joint, 0x402835b6d5f3f692ull, 0.0}, {Method::Pixel, 0x2b47d180779c8df7ull},
+    {Method::Joint, 0x8f4ac86ef438806full},
 };
 
 }  // namespace
@@ -59,12 +62,13 @@ TEST_CASE("seed 1 gives a fixed output texture for every method on 07_05") {
         settings.frames = 600;
         settings.seed = 1;
         settings.cleanup = false;
+        settings.transition = expected.transition;
         Result<SynthesisResult> result = synthesize({*clip}, settings);
         REQUIRE(result.ok());
         const std::uint64_t hash = fnv1a(result->output.values);
         char hex[19];
         std::snprintf(hex, sizeof hex, "0x%016llx", static_cast<unsigned long long>(hash));
-        WARN(method_name(expected.method) << " seed 1: " << hex);
+        WARN(method_name(expected.method) << " seed 1, transition " << expected.transition << ": " << hex);
         CHECK(hash == expected.hash);
     }
 }

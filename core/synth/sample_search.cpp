@@ -37,17 +37,6 @@ Status check_search_inputs(const std::vector<Texture>& inputs, int neighborhood)
     return Ok{};
 }
 
-namespace {
-
-std::vector<bool> angle_columns(const Texture& texture) {
-    std::vector<bool> angles;
-    for (const TextureColumn& c : texture.columns) angles.push_back(c.is_angle);
-    angles.resize(static_cast<std::size_t>(texture.column_count()), false);
-    return angles;
-}
-
-}  // namespace
-
 SampleSearch::SampleSearch(const std::vector<Texture>& inputs, std::vector<std::vector<int>> unit_columns,
                            const SampleSearchParams& params)
     : m_params(params),
@@ -56,7 +45,6 @@ SampleSearch::SampleSearch(const std::vector<Texture>& inputs, std::vector<std::
       m_max_run(motex::run_limit(params.max_run, inputs.front().fps)),
       m_transition(static_cast<int>(std::lround(params.transition * inputs.front().fps))),
       m_random(params.seed),
-      m_is_angle(angle_columns(inputs.front())),
       m_in(stack_inputs(inputs)),
       m_candidates(list_candidates(m_in, params.neighborhood)) {}
 
@@ -179,13 +167,7 @@ void SampleSearch::start_offset(int t, int column, int row) {
     std::array<double, 3> gap{};
     for (int i = 0; i < known; ++i)
         gap[i] = out(t - 1 - i, column) - (written - (m_in.raw(row, column) - m_in.raw(row - 1 - i, column)));
-    const OffsetStart offset = continue_gap(gap, known);
-    // An angle gap of a quarter turn or more is no jump of the motion but two Euler angle sets
-    // of one rotation (joint near gimbal lock): carrying it would swing the joint around.
-    constexpr double kMaxAngleGap = 90.0;
-    const bool representation_gap =
-        m_is_angle[static_cast<std::size_t>(column)] && std::abs(offset.value) >= kMaxAngleGap;
-    m_offset[column] = representation_gap ? OffsetDecay{} : OffsetDecay(offset, m_transition);
+    m_offset[column] = OffsetDecay(continue_gap(gap, known), m_transition);
     m_offset_start[column] = t;
 }
 

@@ -122,7 +122,6 @@ private:
     int m_max_run = 1;
     int m_transition = 0;  // frames of each offset's decay; 0 = none
     Random m_random;
-    std::vector<bool> m_is_angle;  // per column: degrees
     StackedInputs m_in;
     Candidates m_candidates;
     MethodOutput m_out;

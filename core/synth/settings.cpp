@@ -13,7 +13,7 @@ namespace motex {
 
 namespace {
 
-constexpr const char* kMethodNames[] = {"pixel", "patch", "tile", "pca", "joint"};
+constexpr const char* kMethodNames[] = {"pixel", "patch", "tile", "pca", "joint", "multiscale"};
 constexpr const char* kWeightingNames[] = {"physical", "correlation"};
 
 // More channels than any skeleton has: a top_k or radius past the channel count keeps them all.
@@ -24,6 +24,7 @@ constexpr int kMaxListEntries = 4096;
 
 constexpr MethodSet kPixelJoint = method_bit(Method::Pixel) | method_bit(Method::Joint);
 constexpr MethodSet kJoins = method_bit(Method::Patch) | method_bit(Method::Tile) | method_bit(Method::Pca);
+constexpr MethodSet kMultiscale = method_bit(Method::Multiscale);
 
 template <std::size_t N>
 std::vector<std::string_view> names(const char* const (&list)[N]) {
@@ -123,6 +124,32 @@ std::vector<Parameter> make_table() {
          .unit = "sigma",
          .help = "one coefficient per component, e.g. 1,-0.5 (none: drawn per stride)",
          .methods = method_bit(Method::Pca)},
+        {.name = "patch_seconds",
+         .field = &S::patch_seconds,
+         .min = kMinPatchSeconds,
+         .max = kMaxPatchSeconds,
+         .unit = "s",
+         .help = "patch length at every level of the pyramid (0.37 s: 11 frames at 30 fps)",
+         .methods = kMultiscale},
+        {.name = "coarse_patches",
+         .field = &S::coarse_patches,
+         .min = 1,
+         .max = kMaxCoarsePatches,
+         .unit = "patches",
+         .help = "length of the coarsest level of the longest clip (sets the number of levels)",
+         .methods = kMultiscale},
+        {.name = "rounds",
+         .field = &S::rounds,
+         .min = 1,
+         .max = kMaxRounds,
+         .help = "match-and-vote rounds per level",
+         .methods = kMultiscale},
+        {.name = "alpha",
+         .field = &S::alpha,
+         .min = kMinAlpha,
+         .max = kMaxAlpha,
+         .help = "completeness: small values make the output use every part of the input",
+         .methods = kMultiscale},
         {.name = "cleanup", .field = &S::cleanup, .help = "lock planted feet with leg IK afterwards"},
     };
 }

@@ -20,8 +20,12 @@ namespace motex {
 constexpr int kMaxSynthesisFrames = 200000;
 constexpr int kMaxNeighborhood = 1000;
 constexpr int kMaxOverlapFrames = 2048;
+// multiscale's ranges: patch length in seconds, coarsest level in patches, rounds, alpha.
+constexpr double kMinPatchSeconds = 0.05, kMaxPatchSeconds = 10.0;
+constexpr int kMaxCoarsePatches = 100, kMaxRounds = 20;
+constexpr double kMinAlpha = 1e-4, kMaxAlpha = 1000.0;
 
-enum class Method { Pixel, Patch, Tile, Pca, Joint };
+enum class Method { Pixel, Patch, Tile, Pca, Joint, Multiscale };
 enum class Weighting { Physical, Correlation };
 
 const char* method_name(Method m);  // "pixel", ...
@@ -53,6 +57,12 @@ struct SynthesisSettings {
     std::vector<double> pca_coefficients;      // pca: per component, in sigma (empty: random)
     std::vector<std::vector<int>> boundaries;  // manual stride boundaries per clip (empty: automatic)
 
+    // multiscale (GenMM, Li et al. 2023): core/synth/multiscale.h
+    double patch_seconds = 0.37;  // patch length at every level (11 frames at 30 fps)
+    int coarse_patches = 5;       // coarsest level of the longest clip, in patches (sets the levels)
+    int rounds = 3;               // match-and-vote rounds per level
+    double alpha = 0.01;          // completeness: distances over (alpha + the input patch's best)
+
     bool cleanup = false;  // lock planted feet with leg IK afterwards
 
     bool operator==(const SynthesisSettings&) const = default;
@@ -72,7 +82,7 @@ enum class ParameterType { Int, Uint64, Double, Bool, Choice, IntList, DoubleLis
 // The methods a parameter steers, as bits of Method.
 using MethodSet = unsigned;
 constexpr MethodSet method_bit(Method m) { return 1u << static_cast<unsigned>(m); }
-constexpr MethodSet kAllMethods = 0x1fu;
+constexpr MethodSet kAllMethods = 0x3fu;
 
 struct Parameter {
     std::string_view name{};                  // snake_case: project file, report, `set`; CLI flag with '_' as '-'
@@ -107,7 +117,7 @@ Status set_parameter(SynthesisSettings& settings, std::string_view name, std::st
 std::string parameter_text(const SynthesisSettings& settings, const Parameter& parameter);
 // The default (from a default-constructed SynthesisSettings) as text.
 std::string default_text(const Parameter& parameter);
-// The accepted values: "1..1000 frames", "pixel, patch, tile, pca or joint", "on or off",
+// The accepted values: "1..1000 frames", "pixel, patch, tile, pca, joint or multiscale", "on or off",
 // "comma-separated, each -10..10 sigma, at most 4096, or none".
 std::string range_text(const Parameter& parameter);
 // The CLI's help line: "pixel/joint: previous frames compared [1..1000 frames; default 20]".

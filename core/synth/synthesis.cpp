@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/synth/joint.h"
+#include "core/synth/multiscale.h"
 #include "core/synth/patch.h"
 #include "core/synth/pca.h"
 #include "core/synth/pixel.h"
@@ -103,6 +104,17 @@ PcaSynthesisParams pca_params(const SynthesisSettings& s) {
     return p;
 }
 
+MultiscaleParams multiscale_params(const SynthesisSettings& s) {
+    MultiscaleParams p;
+    p.frames = s.frames;
+    p.seed = s.seed;
+    p.patch_seconds = s.patch_seconds;
+    p.coarse_patches = s.coarse_patches;
+    p.rounds = s.rounds;
+    p.alpha = s.alpha;
+    return p;
+}
+
 Result<MethodOutput> run_method(const MethodInput& input, const SynthesisSettings& settings, RunControl& control) {
     switch (settings.method) {
         case Method::Pixel:
@@ -115,6 +127,8 @@ Result<MethodOutput> run_method(const MethodInput& input, const SynthesisSetting
             return synthesize_pca(input, pca_params(settings), control);
         case Method::Joint:
             return synthesize_joint(input, joint_params(settings), control);
+        case Method::Multiscale:
+            return synthesize_multiscale(input, multiscale_params(settings), control);
     }
     return engine_error("expected a method");
 }

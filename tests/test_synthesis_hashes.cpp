@@ -43,7 +43,7 @@ struct ExpectedHash {
 const ExpectedHash kExpected[] = {
     {Method::Patch, 0x18461bb8ca1e8fa2ull}, {Method::Tile, 0xf7d0a9170876a84bull},
     {Method::Pca, 0x522e7ac325be9aa8ull},   {Method::Pixel, 0x4cc56b81b62a5686ull},
-    {Method::Joint, 0x402835b6d5f3f692ull},
+    {Method::Joint, 0x402835b6d5f3f692ull}, {Method::Multiscale, 0x887f5dbd5e581379ull},
 };
 
 }  // namespace

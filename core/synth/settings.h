@@ -23,7 +23,7 @@ constexpr int kMaxOverlapFrames = 2048;
 // multiscale's ranges: patch length in seconds, coarsest level in patches, rounds, alpha.
 constexpr double kMinPatchSeconds = 0.05, kMaxPatchSeconds = 10.0;
 constexpr int kMaxCoarsePatches = 100, kMaxRounds = 20;
-constexpr double kMinAlpha = 1e-4, kMaxAlpha = 1000.0;
+constexpr double kMinAlpha = 0.001, kMaxAlpha = 1000.0;
 
 enum class Method { Pixel, Patch, Tile, Pca, Joint, Multiscale };
 enum class Weighting { Physical, Correlation };

@@ -2,9 +2,10 @@
 // Prints: the headline run (pixel, correlation weighting, n = 20, 1200 frames), how time grows
 // with input length (the clip given 1, 2, 4, 8 times) and output length (1x..8x of 1200
 // frames), and the fast path against the brute-force reference on the same short run.
-// Last, the headline run against the brute-force reference over all 1200 frames (about 40 s of
-// the reference's scan; --no-full-reference skips it).
-//   bench_synth [repetitions] [--no-full-reference]
+// Then the headline run against the brute-force reference over all 1200 frames (about 40 s of
+// the reference's scan; --no-full-reference skips it). Last, multiscale against patch in the
+// same run: 1000 output frames, and two clips (07_05 twice) (--multiscale-only: only that).
+//   bench_synth [repetitions] [--no-full-reference] [--multiscale-only]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,8 @@
 
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"
+#include "core/synth/multiscale.h"
+#include "core/synth/patch.h"
 #include "core/synth/pixel.h"
 #include "core/texture.h"
 
@@ -107,11 +110,35 @@ void compare_full_run(const std::vector<Texture>& one) {
 
 }  // namespace
 
+// multiscale's cost is its exact nearest-neighbour search; patch, the cheapest method, is the
+// baseline measured in the same run. Single-threaded both, so CPU time is their time.
+void compare_multiscale(const std::vector<Texture>& one) {
+    std::printf("\nmultiscale against patch, same run, CPU ms%17s %10s %10s\n", "multiscale", "patch", "ratio");
+    for (int clips : {1, 2}) {
+        const std::vector<Texture> inputs(static_cast<std::size_t>(clips), one.front());
+        for (int frames : {1000, 4000}) {
+            MultiscaleParams m;
+            m.frames = frames;
+            PatchParams p;
+            p.frames = frames;
+            RunControl control;
+            const MethodInput input{*g_skeleton, inputs, g_no_strides};
+            const double multiscale_ms = best_ms([&] { (void)synthesize_multiscale(input, m, control); });
+            const double patch_ms = best_ms([&] { (void)synthesize_patch(input, p, control); });
+            const std::string name = std::to_string(clips) + " clip(s), " + std::to_string(frames) + " frames";
+            std::printf("  %-40s %10.1f %10.1f %9.1fx\n", name.c_str(), multiscale_ms, patch_ms,
+                        multiscale_ms / patch_ms);
+        }
+    }
+}
+
 int main(int argc, char** argv) {
-    bool full_reference = true;
+    bool full_reference = true, multiscale_only = false;
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--no-full-reference")
             full_reference = false;
+        else if (std::string(argv[i]) == "--multiscale-only")
+            multiscale_only = true;
         else
             g_repetitions = std::max(1, std::atoi(argv[i]));
     }
@@ -127,6 +154,10 @@ int main(int argc, char** argv) {
     const std::vector<Texture> one{texture};
     std::printf("input: CMU 07_05, %d frames x %d texture columns, %.0f fps; best of %d, CPU ms\n\n",
                 texture.frame_count(), texture.column_count(), texture.fps, g_repetitions);
+    if (multiscale_only) {
+        compare_multiscale(one);
+        return 0;
+    }
 
     {
         // The headline, on one thread (the default) and on two.
@@ -197,5 +228,6 @@ int main(int argc, char** argv) {
         std::printf("%-44s %10.1f\n", w == Weighting::Correlation ? "RV-coefficient weights" : "physical (tree steps)",
                     ms);
     }
+    compare_multiscale(one);
     return 0;
 }

@@ -129,7 +129,7 @@ void check_accepted(const Parameter& p, const std::string& text, const std::stri
 
 TEST_CASE("the table: names, defaults inside the ranges, lookup by name and alias", "[settings]") {
     const std::vector<Parameter>& table = synthesis_parameters();
-    CHECK(table.size() == 16);
+    CHECK(table.size() == 20);
     CHECK(validate(SynthesisSettings{}));
     for (const Parameter& p : table) {
         INFO(p.name);
@@ -255,7 +255,7 @@ TEST_CASE("validate refuses out-of-range settings and names the broken rule", "[
     CHECK(refusal(s) == "expected epsilon between 0 and 100, got nan");
     s = {};
     s.method = static_cast<Method>(7);
-    CHECK(refusal(s) == "expected method pixel, patch, tile, pca or joint, got 7");
+    CHECK(refusal(s) == "expected method pixel, patch, tile, pca, joint or multiscale, got 7");
     s = {};
     s.pca_coefficients = {1.0, 10.5};
     CHECK(refusal(s) == "expected pca_coefficients[1] between -10 and 10, got 10.5");

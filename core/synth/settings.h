@@ -21,7 +21,7 @@ constexpr int kMaxSynthesisFrames = 200000;
 constexpr int kMaxNeighborhood = 1000;
 constexpr int kMaxOverlapFrames = 2048;
 // multiscale's ranges: patch length in seconds, coarsest level in patches, rounds, alpha.
-constexpr double kMinPatchSeconds = 0.05, kMaxPatchSeconds = 10.0;
+constexpr double kMinPatchSeconds = 0.125, kMaxPatchSeconds = 10.0;
 constexpr int kMaxCoarsePatches = 100, kMaxRounds = 20;
 constexpr double kMinAlpha = 0.001, kMaxAlpha = 1000.0;
 

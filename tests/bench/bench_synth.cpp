@@ -5,7 +5,9 @@
 // Then the headline run against the brute-force reference over all 1200 frames (about 40 s of
 // the reference's scan; --no-full-reference skips it). Last, multiscale against patch in the
 // same run: 1000 output frames, and two clips (07_05 twice) (--multiscale-only: only that).
-//   bench_synth [repetitions] [--no-full-reference] [--multiscale-only]
+// --multiscale-quality prints instead the single-example suite (core/analysis/diversity.h) of
+// multiscale on 07_05, held-out walks and two clips at once, output twice the input, seeds 1-5.
+//   bench_synth [repetitions] [--no-full-reference] [--multiscale-only] [--multiscale-quality]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -14,11 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/diversity.h"
 #include "core/io/motion_file.h"
 #include "core/synth/joint.h"
 #include "core/synth/multiscale.h"
 #include "core/synth/patch.h"
 #include "core/synth/pixel.h"
+#include "core/synth/synthesis.h"
 #include "core/texture.h"
 
 using namespace motex;
@@ -132,6 +136,65 @@ void compare_multiscale(const std::vector<Texture>& one) {
     }
 }
 
+Motion load_or_exit(const std::string& file, const std::string& asf = "") {
+    LoadOptions options;
+    options.drop_synthetic_rest_frame = true;
+    if (!asf.empty()) options.asf = std::string(MOTEX_MOCAP_DIR) + "/" + asf;
+    Result<Motion> m = load_motion(std::string(MOTEX_MOCAP_DIR) + "/" + file, options);
+    if (!m.ok()) {
+        std::fprintf(stderr, "%s\n", m.error().to_string().c_str());
+        std::exit(1);
+    }
+    return std::move(*m);
+}
+
+void multiscale_quality() {
+    struct Case {
+        const char* name;
+        std::vector<Motion> clips;
+    };
+    const std::string asf = "cmu-amc/mocapPlayer/07-walk.asf";
+    const Case cases[] = {
+        {"cmu 07_05 bvh", {load_or_exit("cmu-bvh/motion-viewer/07_05.bvh")}},
+        {"cmu 12_01 bvh", {load_or_exit("cmu-bvh/pybvh/cmu_12_01_walk.bvh")}},
+        {"bandai dataset-2 walk", {load_or_exit("bvh-dialects/bandai-namco/dataset-2_walk_normal_001.bvh")}},
+        {"cmu 07_04 + 07_05 amc",
+         {load_or_exit("cmu-amc/mocapPlayer/07_04-walk.amc", asf),
+          load_or_exit("cmu-amc/mocapPlayer/07_05-walk.amc", asf)}},
+    };
+    std::printf("multiscale, single-example suite at 30 fps, output twice the inputs' frames, seeds 1-5\n");
+    std::printf("| input | frames out | coverage | global diversity | local diversity | inter diversity | ms |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (const Case& c : cases) {
+        SynthesisSettings settings;
+        settings.method = Method::Multiscale;
+        settings.frames = 0;
+        for (const Motion& clip : c.clips) settings.frames += 2 * clip.frame_count();
+        std::vector<Motion> outputs;
+        double ms = 0.0;
+        for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+            settings.seed = seed;
+            Result<SynthesisResult> r = synthesize(c.clips, settings);
+            if (!r.ok()) {
+                std::fprintf(stderr, "%s: %s\n", c.name, r.error().to_string().c_str());
+                std::exit(1);
+            }
+            ms += r->timings_ms["method_ms"] / 5.0;
+            outputs.push_back(std::move(r->motion));
+        }
+        std::vector<const Motion*> inputs, outs;
+        for (const Motion& m : c.clips) inputs.push_back(&m);
+        for (const Motion& m : outputs) outs.push_back(&m);
+        Result<SingleExampleMetrics> suite = measure_single_example(inputs, outs);
+        if (!suite.ok()) {
+            std::fprintf(stderr, "%s: %s\n", c.name, suite.error().to_string().c_str());
+            std::exit(1);
+        }
+        std::printf("| %s | %d | %.3f | %.3f | %.3f | %.3f | %.1f |\n", c.name, settings.frames, suite->coverage,
+                    suite->global_diversity, suite->local_diversity, suite->inter_diversity.value_or(0.0), ms);
+    }
+}
+
 int main(int argc, char** argv) {
     bool full_reference = true, multiscale_only = false;
     for (int i = 1; i < argc; ++i) {
@@ -139,7 +202,10 @@ int main(int argc, char** argv) {
             full_reference = false;
         else if (std::string(argv[i]) == "--multiscale-only")
             multiscale_only = true;
-        else
+        else if (std::string(argv[i]) == "--multiscale-quality") {
+            multiscale_quality();
+            return 0;
+        } else
             g_repetitions = std::max(1, std::atoi(argv[i]));
     }
     Result<Motion> loaded = load_motion(std::string(MOTEX_MOCAP_DIR) + "/cmu-bvh/motion-viewer/07_05.bvh");

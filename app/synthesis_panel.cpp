@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -29,6 +30,21 @@ void SynthesisPanel::int_parameter(Editor& editor, SynthesisStatus& status, cons
     const bool changed = ImGui::SliderInt(label, &edited, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
     if (ImGui::IsItemActivated()) m_drag_id = editor.new_drag_id();
     if (changed && edited != value) set(editor, status, name, std::to_string(edited), m_drag_id);
+}
+
+void SynthesisPanel::double_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name,
+                                      double lo, double hi, const char* format, bool logarithmic) {
+    const Parameter& parameter = *find_parameter(name);
+    const double value = editor.state().synthesis.*std::get<double SynthesisSettings::*>(parameter.field);
+    lo = std::max(lo, parameter.min);
+    hi = std::min(hi, parameter.max);
+    double edited = value;
+    const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+    const bool changed = ImGui::SliderScalar(label, ImGuiDataType_Double, &edited, &lo, &hi, format, flags);
+    if (ImGui::IsItemActivated()) m_drag_id = editor.new_drag_id();
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", edited);
+    if (changed && edited != value) set(editor, status, name, text, m_drag_id);
 }
 
 // A run longer than a glance shows how far it has come and can be stopped; a short one (the
@@ -63,7 +79,8 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
     // The sliders take the width the longest label leaves: beside ImGui's default (65% of the
     // window) "minimum jump" was cut off at the app's 15 px font.
     float label_room = 0.0f;
-    for (const char* label : {"top-k (0 = all)", "physical radius", "neighborhood", "patch frames", "minimum jump"})
+    for (const char* label :
+         {"top-k (0 = all)", "physical radius", "neighborhood", "patch frames", "minimum jump", "coarse patches"})
         label_room = std::max(label_room, ImGui::CalcTextSize(label).x);
     ImGui::PushItemWidth(-(label_room + ImGui::GetStyle().ItemInnerSpacing.x));
     const SynthesisSettings s = editor.state().synthesis;
@@ -90,6 +107,11 @@ bool SynthesisPanel::gui(Editor& editor, SynthesisStatus& status, float window_w
     if (shown("blend")) int_parameter(editor, status, "blend", "blend", 0, 20);
     if (shown("patch_frames")) int_parameter(editor, status, "patch frames", "patch_frames", 10, 600);
     if (shown("min_jump")) int_parameter(editor, status, "minimum jump", "min_jump", 0, 600);
+    if (shown("transition")) double_parameter(editor, status, "transition", "transition", 0.0, 1.0, "%.2f s");
+    if (shown("patch_seconds")) double_parameter(editor, status, "patch length", "patch_seconds", 0.125, 1.5, "%.2f s");
+    if (shown("coarse_patches")) int_parameter(editor, status, "coarse patches", "coarse_patches", 1, 20);
+    if (shown("rounds")) int_parameter(editor, status, "rounds", "rounds", 1, 10);
+    if (shown("alpha")) double_parameter(editor, status, "alpha", "alpha", 0.001, 1000.0, "%.3g", true);
     bool cleanup = s.cleanup;
     if (ImGui::Checkbox("foot cleanup", &cleanup)) set(editor, status, "cleanup", cleanup ? "on" : "off");
     ImGui::Text("seed %llu", static_cast<unsigned long long>(s.seed));

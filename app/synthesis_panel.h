@@ -27,6 +27,9 @@ private:
     // A slider over the practical range [lo, hi] of parameter `name`, kept inside the table's
     // range (core/synth/settings.h) so it never offers a value the engine refuses.
     void int_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, int lo, int hi);
+    // `format` as ImGui's ("%.2f s"); a logarithmic slider for a parameter whose scale is a ratio.
+    void double_parameter(Editor& editor, SynthesisStatus& status, const char* label, const char* name, double lo,
+                          double hi, const char* format, bool logarithmic = false);
     int m_drag_id = 0;  // one undo step per slider drag
 };
 

@@ -36,7 +36,8 @@ double refined_skate_ratio(const Motion& m) {
     return measure_foot_skate(m, forward_kinematics(m), *feet).refined_ratio;
 }
 
-constexpr Method kMethods[] = {Method::Pixel, Method::Patch, Method::Tile, Method::Pca, Method::Joint};
+constexpr Method kMethods[] = {Method::Pixel, Method::Patch, Method::Tile,
+                               Method::Pca,   Method::Joint, Method::Multiscale};
 
 }  // namespace
 

@@ -42,7 +42,8 @@ constexpr double kMeanJerkGoal = 1.3, kP99JerkGoal = 1.5, kSeamShareGoal = 0.05;
 constexpr double kCleanupJerkGoal = 1.05, kSkateMarginGoal = 0.01;
 
 struct Options {
-    std::vector<Method> methods{Method::Pixel, Method::Patch, Method::Tile, Method::Pca, Method::Joint};
+    std::vector<Method> methods{Method::Pixel, Method::Patch, Method::Tile,
+                                Method::Pca,   Method::Joint, Method::Multiscale};
     int seeds = 5;
     int frames = 1200;
     std::string clip;

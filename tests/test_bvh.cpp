@@ -381,6 +381,12 @@ TEST_CASE("a Frames: count off by a little is a warning, and the rows win", "[bv
     const Motion fewer = parse_ok(small_with(17, "Frames: 3"));
     CHECK(fewer.frame_count() == 2);
     CHECK(fewer.warnings.size() == 1);
+    // However many more it claims: a capture stopped early keeps what it holds.
+    const Motion claims = parse_ok(small_with(17, "Frames: 1000000000000"));
+    CHECK(claims.frame_count() == 2);
+    REQUIRE(claims.warnings.size() == 1);
+    CHECK(claims.warnings[0] ==
+          "mem.bvh:17:9: warning: Frames: says 1000000000000 frames but the file holds 2 rows; using 2");
     // No final newline, blank lines between rows, a blank line after MOTION.
     std::string text = join_lines(kSmall);
     text.insert(text.find("Frames:"), "\n\n");
@@ -409,15 +415,13 @@ TEST_CASE("bad BVH input gives errors with line and column", "[bvh][errors]") {
     check_error(parse_error(small_with(9, "\t\tCHANNELS 3 Zrotation Xrotation Wrotation")), 9, 34,
                 "expected a channel name (Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation), found "
                 "'Wrotation'");
-    check_error(parse_error(small_with(17, "Frames: 1000000000000")), 17, 9,
-                "expected a frame count the data can hold, found 1000000000000 frames but the file holds 2 rows");
     check_error(parse_error(small_with(17, "Frames: -3")), 17, 9, "expected a frame count, found '-3'");
     check_error(parse_error(small_without(18)), 18, 1, "expected 'Frame Time:', found '1'");
     check_error(parse_error(small_with(18, "Frame Time: 0")), 18, 13, "expected a positive frame time, found '0'");
     check_error(parse_error(small_with(18, "Frame Time: nan")), 18, 13, "expected a positive frame time, found 'nan'");
     check_error(parse_error(small_with(18, "Frame Time: 1e-320")), 18, 13,
                 "expected a positive frame time, found '1e-320'");
-    check_error(parse_error(small_with(20, "4 5 6 0 0 0 10 20")), 20, 18, "expected 9 values in frame 2, found 8");
+    check_error(parse_error(small_with(19, "1 2 3 0 0 0 10 20")), 19, 18, "expected 9 values in frame 1, found 8");
     check_error(parse_error(small_with(20, "4 5 6 0 0 0 10 20 30 40 50")), 20, 22,
                 "expected 9 values in frame 2, found 11");
     check_error(parse_error(small_with(19, "1 2 3 0 0 0 10 2O 30")), 19, 16, "expected a number, found '2O'");
@@ -450,7 +454,8 @@ TEST_CASE("bad BVH input: empty, binary, truncated, hierarchy only", "[bvh][erro
                 "expected a frame count the data can hold, found 2 frames but the file holds 0 rows");
 }
 
-TEST_CASE("a truncated real file names the frame and the count", "[bvh][errors]") {
+TEST_CASE("a real file cut inside a row keeps the rows before it; a short row before others is an error",
+          "[bvh][errors][cut]") {
     // 07_05's data starts at line 188; cut frame 12 (line 199) after its 40th value.
     const std::vector<std::string> lines = split_lines(read_all(test::mocap("cmu-bvh/motion-viewer/07_05.bvh")));
     std::vector<std::string> kept(lines.begin(), lines.begin() + 198);
@@ -461,9 +466,88 @@ TEST_CASE("a truncated real file names the frame and the count", "[bvh][errors]"
         cut = row.find(' ', cut);
     }
     row.resize(cut);
-    const std::string text = join_lines(kept) + row;
-    const Error e = parse_error(text);
+    const Motion m = parse_ok(join_lines(kept) + row);
+    CHECK(m.frame_count() == 11);
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] ==
+          "mem.bvh:199: warning: the last frame is cut short (40 of 96 values); kept 11 frames (Frames: says 518)");
+    // The same short row with a row after it is no cut: the file is broken.
+    const Error e = parse_error(join_lines(kept) + row + "\n" + lines[199] + "\n");
     check_error(e, 199, int(row.size()) + 1, "expected 96 values in frame 12, found 40");
+    // A value cut to a lone sign is a cut too, at the end of the file; not before other values.
+    const Motion sign = parse_ok(join_lines(kept) + row + " -");
+    CHECK(sign.frame_count() == 11);
+    REQUIRE(sign.warnings.size() == 1);
+    CHECK(sign.warnings[0].find("(40 of 96 values)") != std::string::npos);
+    check_error(parse_error(join_lines(kept) + row + " - 1"), 199, int(row.size()) + 2, "expected a number, found '-'");
+    // A cut that leaves no complete frame.
+    check_error(parse_error(join_lines(std::vector<std::string>(lines.begin(), lines.begin() + 187)) + "1.5 2"), 188, 1,
+                "expected at least one complete frame, the only frame is cut short (2 of 96 values)");
+}
+
+namespace {
+
+// The values of a row cut at `length` bytes that the parser takes: its tokens, but a last
+// one cut to a lone '-' is no number.
+int values_before_cut(const std::string& row, size_t length) {
+    int values = 0;
+    const std::string part = row.substr(0, length);
+    for (size_t at = part.find_first_not_of(' '); at != std::string::npos; at = part.find_first_not_of(' ', at)) {
+        const size_t end = std::min(part.find(' ', at), part.size());
+        if (part.substr(at, end - at) != "-") ++values;
+        at = end;
+    }
+    return values;
+}
+
+}  // namespace
+
+// Every cut inside the last two rows of 07_05 (518 rows): a cut row is left out with a
+// warning at its line, a row followed by its line break is kept, a cut inside a row's last
+// value (no line break yet) is taken for cut while Frames: promises more rows.
+TEST_CASE("07_05 cut at every byte of its last two frames", "[bvh][cut]") {
+    const std::string text = read_all(test::mocap("cmu-bvh/motion-viewer/07_05.bvh"));
+    REQUIRE(text.back() == '\n');
+    const size_t last = text.rfind('\n', text.size() - 2) + 1;  // start of row 518
+    const size_t second = text.rfind('\n', last - 2) + 1;       // start of row 517
+    const int second_line = int(std::count(text.begin(), text.begin() + long(second), '\n')) + 1;
+    const std::string second_row = text.substr(second, last - 1 - second);
+    const std::string last_row = text.substr(last, text.size() - 1 - last);
+    REQUIRE(second_row.back() != ' ');
+    REQUIRE(parse_ok(text).frame_count() == 518);
+    for (size_t cut = second; cut <= text.size(); ++cut) {
+        INFO("cut at byte " << cut << " of " << text.size());
+        const Motion m = parse_ok(text.substr(0, cut));
+        if (cut == text.size()) {
+            CHECK(m.frame_count() == 518);
+            CHECK(m.warnings.empty());
+            continue;
+        }
+        const bool in_last = cut > last;
+        const std::string& row = in_last ? last_row : second_row;
+        const size_t length = cut - (in_last ? last : second);
+        const int values = values_before_cut(row, std::min(length, row.size()));
+        if (in_last && values == 96) {
+            // Inside the last value of the last row Frames: counts, a cut looks like a file
+            // without a final line break: the row is kept.
+            CHECK(m.frame_count() == 518);
+            CHECK(m.warnings.empty());
+            continue;
+        }
+        const int kept = in_last || cut == last ? 517 : 516;
+        CHECK(m.frame_count() == kept);
+        REQUIRE(m.warnings.size() == 1);
+        if (cut == second || cut == last) {
+            CHECK(m.warnings[0] == "mem.bvh:186:9: warning: Frames: says 518 frames but the file holds " +
+                                       std::to_string(kept) + " rows; using " + std::to_string(kept));
+            continue;
+        }
+        const std::string how =
+            values == 96 ? "the file ends inside its last value" : std::to_string(values) + " of 96 values";
+        CHECK(m.warnings[0] == "mem.bvh:" + std::to_string(in_last ? second_line + 1 : second_line) +
+                                   ": warning: the last frame is cut short (" + how + "); kept " +
+                                   std::to_string(kept) + " frames" + (in_last ? "" : " (Frames: says 518)"));
+    }
 }
 
 TEST_CASE("hostile input neither hangs nor allocates by the header", "[bvh][errors]") {
@@ -635,5 +719,6 @@ TEST_CASE("save_bvh writes atomically and refuses what BVH cannot hold", "[bvh][
 
     Motion bad_name = m;
     bad_name.skeleton.joints[2].name = "two\nlines";
-    CHECK(check_bvh_writable(bad_name).error().message.find("line break") != std::string::npos);
+    CHECK(check_bvh_writable(bad_name).error().message ==
+          "joint name 'two\\x0alines' holds '\\x0a' (a BVH joint name holds no control characters or braces)");
 }

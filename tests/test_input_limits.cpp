@@ -136,10 +136,17 @@ TEST_CASE("JSON nested deeper than the limit is refused before any JSON library 
 
 TEST_CASE("sizes a BVH claims are checked against its length", "[limits][bvh]") {
     const std::string header = "HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nMOTION\n";
+    // The rows win: the claim sizes nothing (a capture stopped early keeps its rows).
     Result<Motion> frames = parse_bvh(header + "Frames: 2000000000\nFrame Time: 0.01\n1\n", "frames.bvh");
-    REQUIRE_FALSE(frames.ok());
-    CHECK(frames.error().message.find("expected a frame count the data can hold") != std::string::npos);
-    CHECK(frames.error().line == 8);
+    REQUIRE(frames.ok());
+    CHECK(frames->frame_count() == 1);
+    CHECK(frames->warnings ==
+          std::vector<std::string>{"frames.bvh:8:9: warning: Frames: says 2000000000 frames but the file holds 1 rows; "
+                                   "using 1"});
+    Result<Motion> none = parse_bvh(header + "Frames: 2000000000\nFrame Time: 0.01\n", "frames.bvh");
+    REQUIRE_FALSE(none.ok());
+    CHECK(none.error().message.find("expected a frame count the data can hold") != std::string::npos);
+    CHECK(none.error().line == 8);
 
     Result<Motion> channels =
         parse_bvh("HIERARCHY\nROOT r\n{\nOFFSET 0 0 0\nCHANNELS 1000000000 Xposition\n}\n", "channels.bvh");

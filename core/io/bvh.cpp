@@ -60,6 +60,18 @@ std::string_view trim_blanks(std::string_view s) {
     return s;
 }
 
+// A joint name is the rest of its line, so the writer could not give back a name holding a
+// line break, a brace (a last '{' is taken for the block's) or another control character
+// (the reader trims \v and \f at its ends, and tabs read as separators elsewhere): the
+// reader refuses those, the writer too, and whatever one writes the other reads unchanged.
+size_t first_unwritable_byte(std::string_view name) {
+    for (size_t i = 0; i < name.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(name[i]);
+        if (c < 0x20 || c == 0x7f || c == '{' || c == '}') return i;
+    }
+    return std::string_view::npos;
+}
+
 // How a token reads in a message; an empty token means the input ran out.
 std::string describe(std::string_view token) { return token.empty() ? std::string("end of file") : quote_token(token); }
 
@@ -168,6 +180,10 @@ private:
             brace_on_line = true;
         }
         if (name.empty()) return m_scan.error_at(name_at, std::string("expected a joint name after ") + keyword);
+        if (const size_t bad = first_unwritable_byte(name); bad != std::string_view::npos)
+            return m_scan.error_at({name_at.line, name_at.column + int(bad)},
+                                   "expected a joint name without control characters or braces, found " +
+                                       quote_token(name.substr(bad, 1)) + " in " + quote_token(name));
         if (!m_names.insert(std::string(name)).second)
             return m_scan.error_at(name_at,
                                    "expected a unique joint name, found " + quote_token(name) + " a second time");
@@ -326,7 +342,8 @@ private:
         return expect_line_end("the frame time");
     }
 
-    // One frame per non-blank line, exactly channel_count numbers each.
+    // One frame per non-blank line, exactly channel_count numbers each. Only the last row may
+    // be incomplete (the recorder stopped mid-write): it is left out with a warning.
     Status read_rows() {
         const size_t channels = static_cast<size_t>(m_raw->channel_count);
         const size_t data_bytes = m_scan.remaining();
@@ -334,7 +351,9 @@ private:
         // however large Frames: claims to be.
         const size_t max_rows = (data_bytes / 2 + 1) / channels + 1;
         m_raw->values.reserve(std::min(count_lines(m_text.substr(m_scan.offset())), max_rows) * channels);
+        TextLocation row_at;
         while (!m_scan.at_end()) {
+            row_at = m_scan.location();
             size_t found = 0;
             TextLocation first_extra;
             for (;;) {
@@ -342,34 +361,71 @@ private:
                 const std::string_view token = m_scan.next_token_on_line(&at);
                 if (token.empty()) break;
                 double value = 0.0;
-                if (!parse_double(token, value))
+                if (!parse_double(token, value)) {
+                    if (m_scan.at_end()) return leave_out_cut_row(row_at, cut_values_text(found));
                     return m_scan.error_at(at, "expected a number, found " + quote_token(token));
+                }
                 if (++found == channels + 1) first_extra = at;
                 if (found <= channels) m_raw->values.push_back(value);
             }
             if (found != channels) {
+                const TextLocation row_end = m_scan.location();
+                if (found < channels && m_scan.at_end()) return leave_out_cut_row(row_at, cut_values_text(found));
                 const std::string message = "expected " + std::to_string(channels) + " values in frame " +
                                             std::to_string(m_raw->rows + 1) + ", found " + std::to_string(found);
-                return found > channels ? m_scan.error_at(first_extra, message) : m_scan.error(message);
+                return m_scan.error_at(found > channels ? first_extra : row_end, message);
             }
             ++m_raw->rows;
         }
-        return check_declared_frames(max_rows);
+        if (ends_inside_last_value() && m_raw->rows < m_declared_frames) {
+            --m_raw->rows;
+            return leave_out_cut_row(row_at, "the file ends inside its last value");
+        }
+        if (m_raw->rows == 0 && m_declared_frames > 0)
+            return m_scan.error_at(m_declared_frames_at,
+                                   "expected a frame count the data can hold, found " + declared_against_rows());
+        warn_declared_frames();
+        return Ok{};
     }
 
-    // The rows win over Frames:, unless Frames: claims more than the text could ever hold
-    // (a truncated file, or a corrupt count).
-    Status check_declared_frames(size_t max_rows) {
-        const long long rows = m_raw->rows;
-        if (m_declared_frames == rows) return Ok{};
-        const std::string counts =
-            std::to_string(m_declared_frames) + " frames but the file holds " + std::to_string(rows) + " rows";
-        if (static_cast<unsigned long long>(m_declared_frames) > max_rows)
-            return m_scan.error_at(m_declared_frames_at, "expected a frame count the data can hold, found " + counts);
-        m_raw->warnings.push_back(m_scan.file() + ":" + std::to_string(m_declared_frames_at.line) + ":" +
-                                  std::to_string(m_declared_frames_at.column) + ": warning: Frames: says " + counts +
-                                  "; using " + std::to_string(rows));
+    std::string cut_values_text(size_t found) const {
+        return std::to_string(found) + " of " + std::to_string(m_raw->channel_count) + " values";
+    }
+
+    // A row whose last value has no separator after it may be cut inside that number; when
+    // Frames: promises more rows than the file holds, it is taken for cut.
+    bool ends_inside_last_value() const {
+        if (m_text.empty() || m_raw->rows == 0) return false;
+        const char last = m_text.back();
+        return last != '\n' && last != '\r' && last != ' ' && last != '\t' && last != '\v' && last != '\f';
+    }
+
+    Status leave_out_cut_row(TextLocation row_at, const std::string& how) {
+        const long long kept = m_raw->rows;
+        m_raw->values.resize(size_t(kept) * size_t(m_raw->channel_count));
+        if (kept == 0)
+            return m_scan.error_at(row_at,
+                                   "expected at least one complete frame, the only frame is cut short (" + how + ")");
+        std::string warning = m_scan.file() + ":" + std::to_string(row_at.line) +
+                              ": warning: the last frame is cut short (" + how + "); kept " + std::to_string(kept) +
+                              " frames";
+        if (m_declared_frames != kept + 1) warning += " (Frames: says " + std::to_string(m_declared_frames) + ")";
+        m_raw->warnings.push_back(std::move(warning));
         return Ok{};
+    }
+
+    // The rows win over Frames: (a capture stopped early holds any part of what its header
+    // promised; the count never sizes an allocation), with a warning when they disagree.
+    void warn_declared_frames() {
+        if (m_declared_frames == m_raw->rows) return;
+        m_raw->warnings.push_back(m_scan.file() + ":" + std::to_string(m_declared_frames_at.line) + ":" +
+                                  std::to_string(m_declared_frames_at.column) + ": warning: Frames: says " +
+                                  declared_against_rows() + "; using " + std::to_string(m_raw->rows));
+    }
+
+    std::string declared_against_rows() const {
+        return std::to_string(m_declared_frames) + " frames but the file holds " + std::to_string(m_raw->rows) +
+               " rows";
     }
 
     std::string_view m_text;
@@ -594,11 +650,11 @@ bool is_identity(const Quat& q) { return std::abs(std::abs(q.w) - 1.0) < 1e-12; 
 
 Status check_joint_name(const std::string& name) {
     if (name.empty()) return engine_error("a joint has an empty name");
-    if (name.find_first_of("\r\n") != std::string::npos)
-        return engine_error("joint name " + quote_token(name) + " holds a line break");
+    if (const size_t bad = first_unwritable_byte(name); bad != std::string::npos)
+        return engine_error("joint name " + quote_token(name) + " holds " + quote_token(name.substr(bad, 1)) +
+                            " (a BVH joint name holds no control characters or braces)");
     if (trim_blanks(name).size() != name.size())
         return engine_error("joint name " + quote_token(name) + " starts or ends with a blank");
-    if (name.back() == '{') return engine_error("joint name " + quote_token(name) + " ends with '{'");
     return Ok{};
 }
 

@@ -105,6 +105,15 @@ bool parse_int(std::string_view token, long long& out) {
     return true;
 }
 
+std::string format_warning(const std::string& file, const std::string& message, int line, int column) {
+    std::string out = file.empty() ? std::string("<input>") : file;
+    if (line > 0) {
+        out += ':' + std::to_string(line);
+        if (column > 0) out += ':' + std::to_string(column);
+    }
+    return out + ": warning: " + message;
+}
+
 std::string quote_token(std::string_view token) {
     std::string out = "'";
     const size_t limit = 40;

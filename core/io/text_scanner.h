@@ -69,6 +69,10 @@ private:
 bool parse_double(std::string_view token, double& out);
 bool parse_int(std::string_view token, long long& out);
 
+// "file:line:col: warning: message" (line and column left out when 0), the form every
+// entry of Motion::warnings takes.
+std::string format_warning(const std::string& file, const std::string& message, int line = 0, int column = 0);
+
 // Shows a token in an error message: quoted, control bytes escaped, long ones cut.
 std::string quote_token(std::string_view token);
 

@@ -493,7 +493,7 @@ TEST_CASE("invalid ASF input is an error with line and column", "[asf][invalid]"
         Result<AsfSkeleton> r = parse_asf(text, "w.asf");
         REQUIRE_OK(r);
         REQUIRE(r->warnings.size() == 2);
-        CHECK(r->warnings[0] == "w.asf:1:1: unknown section ':skin' skipped");
+        CHECK(r->warnings[0] == "w.asf:1:1: warning: unknown section ':skin' skipped");
         CHECK(r->warnings[1].find("'colour'") != std::string::npos);
         CHECK(r->skeleton.channel_count() == 8);
     }
@@ -538,7 +538,7 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
             "t.amc:5:1: error: expected a bone of the ASF skeleton, found 'lfemur' (does the AMC belong to this ASF?)");
     }
     SECTION("too few values") {
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7\n")) ==
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7\n2\n")) ==
               "t.amc:5:4: error: expected 2 values for bone 'a', found 1");
     }
     SECTION("too many values") {
@@ -552,8 +552,32 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
     SECTION("a missing bone") {
         CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8\n2\nroot 1 2 3 4 5 6\n3\n")) ==
               "t.amc:8:1: error: expected a line for bone 'a' in frame 2");
-        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\n")) ==
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\n2\n")) ==
               "t.amc:5:1: error: expected a line for bone 'a' in frame 1");
+    }
+    SECTION("the last frame cut short by the end of the file: the frames before it") {
+        const std::string one = "1\nroot 1 2 3 4 5 6\na 7 8\n";
+        for (const auto& [cut, how] : std::vector<std::pair<std::string, std::string>>{
+                 {"2\nroot 1 2 3 4 5 6\na 7", "bone 'a' has 1 of 2 values"},
+                 {"2\nroot 1 2 3 4 5 6\na 7 -", "bone 'a' ends in '-'"},
+                 {"2\nroot 1 2 3 4 5 6\n", "1 of 2 bones"},
+                 {"2\nro", "its last line is 'ro'"},
+                 {"2\n", "0 of 2 bones"},
+                 {"5", "0 of 2 bones"}}) {
+            INFO(cut);
+            Result<Motion> r = tiny_amc(header + one + cut);
+            REQUIRE_OK(r);
+            CHECK(r->frame_count() == 1);
+            const std::string number = cut[0] == '5' ? "5" : "2";
+            CHECK(r->warnings == std::vector<std::string>{"t.amc:6: warning: the last frame (" + number +
+                                                          ") is cut short (" + how + "); kept 1 frames"});
+        }
+        // A number cut short is a cut; garbage is not.
+        CHECK(error_of(tiny_amc(header + one + "2\nroot 1 2 3 4 5 6\na 7 8x")) ==
+              "t.amc:8:5: error: expected a number for bone 'a', found '8x'");
+        CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7")) ==
+              "t.amc:3:1: error: expected at least one complete frame, the only frame is cut short (bone 'a' has 1 "
+              "of 2 values)");
     }
     SECTION("a bone twice in a frame") {
         CHECK(error_of(tiny_amc(header + "1\nroot 1 2 3 4 5 6\na 7 8\na 7 8\n")) ==
@@ -570,7 +594,8 @@ TEST_CASE("invalid AMC input is an error with line and column", "[amc][invalid]"
         CHECK(r->frames(1, 6) == 9.0);
         REQUIRE(r->warnings.size() == 1);
         CHECK(r->warnings[0] ==
-              "t.amc:6:1: frame numbers are out of sequence at 1 place(s) (first: expected 2, found 3); frames are "
+              "t.amc:6:1: warning: frame numbers are out of sequence at 1 place(s) (first: expected 2, found 3); "
+              "frames are "
               "kept in file order");
     }
     SECTION("an AMC of another skeleton") {
@@ -606,12 +631,13 @@ TEST_CASE("every prefix of an ASF and an AMC is a value or an error, never a cra
     std::string amc_text;
     REQUIRE(read_text_file(mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), amc_text).ok());
     amc_text.resize(3000);  // frames 1 to 3 and part of 4
-    int loaded = 0;
+    // Once frame 1 is whole (frame 2 begins), every prefix loads: a cut frame is left out.
+    const size_t frame_2 = amc_text.find("\n2\n") + 1;
     for (size_t n = 0; n < amc_text.size(); ++n) {
         Result<Motion> r = parse_amc(std::string_view(amc_text).substr(0, n), "p.amc", *skeleton);
         INFO("prefix " << n << ": " << error_of(r));
+        if (n >= frame_2) REQUIRE_OK(r);
         if (r.ok()) {
-            ++loaded;
             CHECK(r->validate().ok());
             CHECK(r->frame_count() >= 1);
             CHECK(r->frame_count() <= 3);
@@ -619,9 +645,53 @@ TEST_CASE("every prefix of an ASF and an AMC is a value or an error, never a cra
             CHECK(r.error().message.rfind("expected", 0) == 0);
         }
     }
-    // Only prefixes that end inside the last value of a frame's last line (ltoes) load.
-    CHECK(loaded > 3);
-    CHECK(loaded < 60);
+}
+
+// Every cut inside the last two frames of 07_05 (517 frames of 29 bone lines): a frame
+// the cut leaves incomplete is left out with a warning at its number line; a frame whose
+// last line holds all its values is kept (an AMC holds no frame count: a cut inside the
+// last number cannot be told from a file without a final line break).
+TEST_CASE("07_05's AMC cut at every byte of its last two frames", "[amc][cut]") {
+    Result<AsfSkeleton> skeleton = load_asf(mocap("cmu-amc/mocapPlayer/07-walk.asf"));
+    REQUIRE_OK(skeleton);
+    std::string text;
+    REQUIRE(read_text_file(mocap("cmu-amc/mocapPlayer/07_05-walk.amc"), text).ok());
+    Result<Motion> whole = parse_amc(text, "cut.amc", *skeleton);
+    REQUIRE_OK(whole);
+    REQUIRE(whole->frame_count() == 517);
+    const std::vector<std::string> base = whole->warnings;
+    const size_t frame_517 = text.rfind("\n517\n") + 1;
+    const size_t frame_516 = text.rfind("\n516\n") + 1;
+    const auto line_of = [&](size_t at) { return int(std::count(text.begin(), text.begin() + long(at), '\n')) + 1; };
+    // Where a frame's last value starts: after the last space of its last line.
+    const auto last_value_of = [&](size_t frame_end) { return text.rfind(' ', frame_end - 1) + 1; };
+    const size_t last_value_516 = last_value_of(frame_517 - 1);
+    const size_t last_value_517 = last_value_of(text.size() - 1);
+    for (size_t cut = frame_516; cut <= text.size(); ++cut) {
+        INFO("cut at byte " << cut << " of " << text.size());
+        Result<Motion> r = parse_amc(std::string_view(text).substr(0, cut), "cut.amc", *skeleton);
+        REQUIRE_OK(r);
+        const bool in_517 = cut > frame_517;
+        const size_t last_value = in_517 ? last_value_517 : last_value_516;
+        const size_t frame_end = in_517 ? text.size() : frame_517;
+        // A frame is whole once its last value has begun (and is not a lone '-'), or at the
+        // start of the next frame.
+        const std::string value_part = text.substr(last_value, std::min(cut, frame_end) - std::min(cut, last_value));
+        const bool whole_frame =
+            cut == frame_516 || cut == frame_517 || (cut > last_value && value_part != "-" && value_part != "-\n");
+        const int complete = (in_517 ? 516 : 515) + (whole_frame && cut != frame_516 ? 1 : 0);
+        CHECK(r->frame_count() == complete);
+        if (whole_frame) {
+            CHECK(r->warnings == base);
+            continue;
+        }
+        REQUIRE(r->warnings.size() == base.size() + 1);
+        const std::string& warning = r->warnings.back();
+        const std::string line = std::to_string(line_of(in_517 ? frame_517 : frame_516));
+        CHECK_THAT(warning, Catch::StartsWith("cut.amc:" + line + ": warning: the last frame (") &&
+                                Catch::Contains(") is cut short (") &&
+                                Catch::EndsWith("); kept " + std::to_string(complete) + " frames"));
+    }
 }
 
 TEST_CASE("load_motion finds an AMC's skeleton beside it: the only .asf, or its subject's", "[amc][load]") {

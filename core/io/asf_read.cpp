@@ -141,8 +141,7 @@ private:
     }
 
     void warn(TextLocation where, const std::string& message) {
-        m_warnings->push_back(m_in.file() + ":" + std::to_string(where.line) + ":" + std::to_string(where.column) +
-                              ": " + message);
+        m_warnings->push_back(format_warning(m_in.file(), message, where.line, where.column));
     }
 
     // Lines up to the next ':' keyword.

@@ -362,7 +362,8 @@ private:
                 if (token.empty()) break;
                 double value = 0.0;
                 if (!parse_double(token, value)) {
-                    if (m_scan.at_end()) return leave_out_cut_row(row_at, cut_values_text(found));
+                    if (could_start_a_number(token) && m_scan.at_end())
+                        return leave_out_cut_row(row_at, cut_values_text(found));
                     return m_scan.error_at(at, "expected a number, found " + quote_token(token));
                 }
                 if (++found == channels + 1) first_extra = at;

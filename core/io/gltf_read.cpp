@@ -483,7 +483,7 @@ Result<tinygltf::Model> read_model(std::string_view bytes, const std::string& pa
         }
         return make_error(path, message, line, column);
     }
-    if (!warn.empty()) warnings.push_back("tinygltf: " + trimmed(warn));
+    if (!warn.empty()) warnings.push_back(format_warning(path, "tinygltf: " + trimmed(warn)));
     return model;
 }
 
@@ -599,9 +599,10 @@ Result<Motion> parse_gltf(std::string_view bytes, const std::string& path, const
     auto check_scale = [&](int node, const Vec3& scale) {
         if (!relevant[node] || warned_scale[node] || is_unit_scale(scale)) return;
         warned_scale[node] = 1;
-        warnings.push_back("node " + std::to_string(node) +
-                           (model.nodes[node].name.empty() ? "" : " (" + model.nodes[node].name + ")") +
-                           ": non-unit scale ignored");
+        warnings.push_back(
+            format_warning(path, "node " + std::to_string(node) +
+                                     (model.nodes[node].name.empty() ? "" : " (" + model.nodes[node].name + ")") +
+                                     ": non-unit scale ignored"));
     };
     for (size_t n = 0; n < rest.size(); ++n) check_scale(static_cast<int>(n), rest[n].scale);
 

@@ -8,6 +8,7 @@
 #include "core/io/asf_amc.h"
 #include "core/io/bvh.h"
 #include "core/io/gltf.h"
+#include "core/io/text_scanner.h"
 
 namespace motex {
 
@@ -104,7 +105,8 @@ Result<Motion> load_motion(const std::string& path, const LoadOptions& options) 
     if (!motion || !options.drop_synthetic_rest_frame || !has_synthetic_rest_frame(*motion)) return motion;
     FrameImage real = motion->frames.bottomRows(motion->frame_count() - 1);
     motion->frames = std::move(real);
-    motion->warnings.push_back("frame 0 is a synthetic rest pose (as the cgspeed BVH conversions add); left out");
+    motion->warnings.push_back(
+        format_warning(path, "frame 0 is a synthetic rest pose (as the cgspeed BVH conversions add); left out"));
     return motion;
 }
 

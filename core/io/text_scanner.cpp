@@ -105,6 +105,12 @@ bool parse_int(std::string_view token, long long& out) {
     return true;
 }
 
+bool could_start_a_number(std::string_view token) {
+    for (char c : token)
+        if (!((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E')) return false;
+    return true;
+}
+
 std::string format_warning(const std::string& file, const std::string& message, int line, int column) {
     std::string out = file.empty() ? std::string("<input>") : file;
     if (line > 0) {

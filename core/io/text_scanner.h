@@ -69,6 +69,10 @@ private:
 bool parse_double(std::string_view token, double& out);
 bool parse_int(std::string_view token, long long& out);
 
+// True when `token` could be the start of a number cut short by the end of a file
+// ("-", "1.5e"): only digits, signs, '.', 'e' and 'E'.
+bool could_start_a_number(std::string_view token);
+
 // "file:line:col: warning: message" (line and column left out when 0), the form every
 // entry of Motion::warnings takes.
 std::string format_warning(const std::string& file, const std::string& message, int line = 0, int column = 0);

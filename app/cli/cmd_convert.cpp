@@ -19,6 +19,7 @@ struct ConvertOptions {
 int run_convert(const ConvertOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     Motion out = options.resample_fps > 0.0 ? resample(*motion, options.resample_fps) : std::move(*motion);
     if (Status saved = save_motion(out, options.output); !saved) return report(saved.error());
     fmt::print("wrote {} ({} frames at {:g} fps)\n", options.output, out.frame_count(), out.fps);

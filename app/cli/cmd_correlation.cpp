@@ -52,6 +52,7 @@ std::string correlation_csv(const Eigen::MatrixXd& rho, const std::vector<std::s
 int run_correlation(const CorrelationOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     const Texture texture = make_texture(*motion);
     const Eigen::MatrixXd rho = pearson_correlation(texture.values);
     const std::vector<std::string> names = column_names(*motion, texture);

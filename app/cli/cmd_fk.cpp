@@ -38,6 +38,7 @@ void print_frame_text(const Skeleton& skeleton, int frame, std::span<const Joint
 int run_fk(const FkOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     Result<std::vector<int>> frames = parse_frame_list(options.frames, motion->frame_count());
     if (!frames) {
         fmt::print(stderr, "{}\n", frames.error().to_string());

@@ -22,6 +22,7 @@ struct ImageOptions {
 int run_image(const ImageOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     const Eigen::MatrixXd values = options.texture ? make_texture(*motion).values : Eigen::MatrixXd(motion->frames);
     const int cell = options.column_pixels > 0 ? options.column_pixels : default_channel_pixels(values.cols());
     const Picture picture = frame_image_picture(values, cell, 1);

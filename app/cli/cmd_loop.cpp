@@ -28,6 +28,7 @@ Result<std::vector<int>> parse_boundaries(const std::string& text, int frame_cou
 int run_loop(const LoopOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     LoopParams params;
     params.overlap = options.overlap;
     params.seam.blend = options.blend;

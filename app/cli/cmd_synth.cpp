@@ -75,18 +75,15 @@ int run_synth(const SynthOptions& options) {
     if (!clips) return report(clips.error());
     Result<SynthesisSettings> settings = resolve_settings(options, *clips);
     if (!settings) {
-        std::fprintf(stderr, "motex-cli synth: %s\n", settings.error().to_string().c_str());
+        const Error& error = settings.error();
+        std::fprintf(stderr, "motex-cli synth: %s\n",
+                     error.file.empty() ? ("error: " + error.message).c_str() : error.to_string().c_str());
         return kExitBadUsage;
     }
-    for (std::size_t c = 0; c < clips->size(); ++c)
-        for (const std::string& warning : (*clips)[c].warnings)
-            fmt::print("{}: warning: {}\n", options.clips.files[c], warning);
+    for (const Motion& clip : *clips) print_warnings(clip);
     const auto loaded = std::chrono::steady_clock::now();
     Result<SynthesisResult> result = synthesize_with_progress(*clips, *settings, "synthesizing");
-    if (!result) {
-        std::fprintf(stderr, "motex-cli synth: error: %s\n", result.error().to_string().c_str());
-        return kExitBadInput;
-    }
+    if (!result) return report(about_clips(result.error(), options.clips.files));
     if (Status saved = save_motion(result->motion, options.output); !saved) return report(saved.error());
     std::map<std::string, double> timings = result->timings_ms;
     timings["load_ms"] = std::chrono::duration<double, std::milli>(loaded - start).count();

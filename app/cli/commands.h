@@ -56,6 +56,13 @@ int default_channel_pixels(long channels);
 // Prints "FILE:LINE:COL: error: ..." to stderr and returns kExitBadInput.
 int report(const Error& error);
 
+// Prints a loaded clip's warnings to stderr, one a line ("FILE:LINE: warning: ...").
+void print_warnings(const Motion& motion);
+
+// The engine's errors name no file: one about the clips `files` names the clip ("input 2"
+// in its message picks the second), or all of them when it is about none in particular.
+Error about_clips(Error error, const std::vector<std::string>& files);
+
 Command add_info_command(CLI::App& app);
 Command add_fk_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);

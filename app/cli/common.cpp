@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <optional>
 
 #include "app/cli/commands.h"
 
@@ -47,6 +49,39 @@ Result<std::vector<Motion>> load_clips(const ClipsOptions& options) {
 
 int default_channel_pixels(long channels) {
     return static_cast<int>(std::clamp(600L / std::max(1L, channels), 1L, 32L));
+}
+
+void print_warnings(const Motion& motion) {
+    for (const std::string& warning : motion.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
+}
+
+namespace {
+// The clip an engine message names as "input N" (1-based), if it names one of `count`.
+std::optional<size_t> named_input(const std::string& message, size_t count) {
+    const std::string word = "input ";
+    for (size_t at = message.find(word); at != std::string::npos; at = message.find(word, at + 1)) {
+        const size_t digits = at + word.size();
+        size_t end = digits;
+        while (end < message.size() && end - digits < 9 && std::isdigit(static_cast<unsigned char>(message[end])))
+            ++end;
+        if (end == digits) continue;
+        const size_t n = std::stoul(message.substr(digits, end - digits));
+        if (n >= 1 && n <= count) return n - 1;
+    }
+    return std::nullopt;
+}
+}  // namespace
+
+Error about_clips(Error error, const std::vector<std::string>& files) {
+    if (!error.file.empty() || files.empty()) return error;
+    if (files.size() == 1) {
+        error.file = files.front();
+    } else if (const std::optional<size_t> clip = named_input(error.message, files.size())) {
+        error.file = files[*clip];
+    } else {
+        for (const std::string& file : files) error.file += (error.file.empty() ? "" : ", ") + file;
+    }
+    return error;
 }
 
 int report(const Error& error) {

@@ -83,3 +83,31 @@ TEST_CASE("fuzz_asf: limits belong to one dof line, before them", "[fuzz][asf]")
     CHECK(twice.error().line == 18);
     CHECK(twice.error().column == 6);
 }
+
+// A joint name is the rest of its line. "JOINT Leg{\v{" kept the name "JOINT Leg{\v" (the
+// last '{' taken for the block's, the vertical tab not trimmed as the line's blanks are);
+// written back as "JOINT JOINT Leg{\v" it read as the name "JOINT Leg" and a '{' too many:
+// a saved file that did not open again. Names the writer cannot give back (control
+// characters, braces) are now refused on read, at the offending byte.
+TEST_CASE("fuzz_bvh: a joint name with a brace and a vertical tab is refused where it is read", "[fuzz][bvh]") {
+    Result<Motion> motion = parse_bvh(fuzz_input("bvh-joint-name-brace-vt.bvh"), "brace.bvh");
+    REQUIRE_FALSE(motion.ok());
+    CHECK(motion.error().to_string() ==
+          "brace.bvh:6:17: error: expected a joint name without control characters or braces, found '{' in "
+          "'JOINT Leg{\\x0b'");
+    // Without the brace, the tab inside the name is refused the same way; the name made of
+    // keywords and spaces round-trips.
+    std::string text = fuzz_input("bvh-joint-name-brace-vt.bvh");
+    text.replace(text.find("JOINT Leg{\v{"), 12, "JOINT Le\vg {");
+    Result<Motion> tab = parse_bvh(text, "tab.bvh");
+    REQUIRE_FALSE(tab.ok());
+    CHECK(tab.error().line == 6);
+    CHECK(tab.error().column == 16);
+    text.replace(text.find("JOINT Le\vg {"), 12, "JOINT Leg {");
+    Result<Motion> spaced = parse_bvh(text, "spaced.bvh");
+    REQUIRE(spaced.ok());
+    CHECK(spaced->skeleton.joints[1].name == "JOINT Leg");
+    Result<Motion> back = parse_bvh(write_bvh(*spaced), "back.bvh");
+    REQUIRE(back.ok());
+    CHECK(back->skeleton.joints[1].name == "JOINT Leg");
+}

@@ -106,9 +106,23 @@ bool parse_int(std::string_view token, long long& out) {
 }
 
 bool could_start_a_number(std::string_view token) {
-    for (char c : token)
-        if (!((c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E')) return false;
-    return true;
+    size_t i = 0;
+    const auto sign = [&] {
+        if (i < token.size() && (token[i] == '-' || token[i] == '+')) ++i;
+    };
+    const auto digits = [&] {
+        while (i < token.size() && token[i] >= '0' && token[i] <= '9') ++i;
+    };
+    sign();
+    digits();
+    if (i < token.size() && token[i] == '.') ++i;
+    digits();
+    if (i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+        ++i;
+        sign();
+        digits();
+    }
+    return i == token.size();
 }
 
 std::string format_warning(const std::string& file, const std::string& message, int line, int column) {

@@ -70,7 +70,7 @@ bool parse_double(std::string_view token, double& out);
 bool parse_int(std::string_view token, long long& out);
 
 // True when `token` could be the start of a number cut short by the end of a file
-// ("-", "1.5e"): only digits, signs, '.', 'e' and 'E'.
+// ("-", "1.5e-"): a sign, digits, a '.', digits, an exponent, each part optional.
 bool could_start_a_number(std::string_view token);
 
 // "file:line:col: warning: message" (line and column left out when 0), the form every

@@ -15,6 +15,7 @@ packages=(
   libgl-dev libgl1-mesa-dri xvfb xauth
   assimp-testmodels ccache fonts-dejavu-core
   clang-14 libclang-rt-14-dev clang-format
+  bc time  # scripts/memory.sh: its arithmetic and /usr/bin/time -v
 )
 
 as_root() {

@@ -41,7 +41,7 @@ int run_fk(const FkOptions& options) {
     print_warnings(*motion);
     Result<std::vector<int>> frames = parse_frame_list(options.frames, motion->frame_count());
     if (!frames) {
-        fmt::print(stderr, "{}\n", frames.error().to_string());
+        fmt::print(stderr, "{}\n", Error{options.input.file, 0, 0, "--frames: " + frames.error().message}.to_string());
         return kExitBadUsage;
     }
     const Skeleton& skeleton = motion->skeleton;

@@ -33,7 +33,7 @@ int run_loop(const LoopOptions& options) {
     params.overlap = options.overlap;
     params.seam.blend = options.blend;
     Result<std::vector<int>> boundaries = parse_boundaries(options.boundaries, motion->frame_count());
-    if (!boundaries) return report(boundaries.error());
+    if (!boundaries) return report(Error{options.input.file, 0, 0, "--boundaries: " + boundaries.error().message});
     params.boundaries = *boundaries;
     Result<Motion> loop = make_loop(*motion, options.strides, params);
     if (!loop) return report(Error{options.input.file, 0, 0, loop.error().message});

@@ -407,11 +407,9 @@ private:
         if (kept == 0)
             return m_scan.error_at(row_at,
                                    "expected at least one complete frame, the only frame is cut short (" + how + ")");
-        std::string warning = m_scan.file() + ":" + std::to_string(row_at.line) +
-                              ": warning: the last frame is cut short (" + how + "); kept " + std::to_string(kept) +
-                              " frames";
-        if (m_declared_frames != kept + 1) warning += " (Frames: says " + std::to_string(m_declared_frames) + ")";
-        m_raw->warnings.push_back(std::move(warning));
+        std::string message = "the last frame is cut short (" + how + "); kept " + std::to_string(kept) + " frames";
+        if (m_declared_frames != kept + 1) message += " (Frames: says " + std::to_string(m_declared_frames) + ")";
+        m_raw->warnings.push_back(format_warning(m_scan.file(), message, row_at.line));
         return Ok{};
     }
 
@@ -419,9 +417,9 @@ private:
     // promised; the count never sizes an allocation), with a warning when they disagree.
     void warn_declared_frames() {
         if (m_declared_frames == m_raw->rows) return;
-        m_raw->warnings.push_back(m_scan.file() + ":" + std::to_string(m_declared_frames_at.line) + ":" +
-                                  std::to_string(m_declared_frames_at.column) + ": warning: Frames: says " +
-                                  declared_against_rows() + "; using " + std::to_string(m_raw->rows));
+        m_raw->warnings.push_back(format_warning(
+            m_scan.file(), "Frames: says " + declared_against_rows() + "; using " + std::to_string(m_raw->rows),
+            m_declared_frames_at.line, m_declared_frames_at.column));
     }
 
     std::string declared_against_rows() const {

@@ -10,6 +10,7 @@
 #include "core/fk.h"
 #include "core/io/bvh.h"
 #include "core/io/gltf.h"
+#include "core/io/text_scanner.h"
 #include "support.h"
 
 using namespace motex;
@@ -511,4 +512,73 @@ TEST_CASE("cyclic or shared node hierarchies are rejected", "[gltf]") {
     INFO(cycle.error().to_string());
     CHECK((cycle.error().message.find("cycle") != std::string::npos ||
            cycle.error().message.find("parent") != std::string::npos));
+}
+
+// Whatever motex writes, it reads back: joint names with odd characters, written as glTF
+// and as BVH and read again, are the same names, or the writer refuses them with an error
+// naming the joint (never a file the reader refuses, nor a crash on bytes JSON cannot hold).
+TEST_CASE("joint names with odd characters survive glTF and BVH round trips, or are refused", "[gltf][bvh][names]") {
+    const std::string dir = motex::test::scratch_dir("gltf-names");
+    Result<Motion> loaded = load_bvh(mocap("cmu-bvh/motion-viewer/07_05.bvh"));
+    REQUIRE(loaded.ok());
+    const Motion walk = std::move(loaded).value();
+    // Any name: JSON escapes it. Printable names without braces or edge blanks: BVH too.
+    const std::vector<std::pair<std::string, bool>> names = {
+        {"Left Hand:1.2", true},
+        {"JOINT", true},
+        {"End Site", true},
+        {"H\xc3\xbc"
+         "fte",
+         true},
+        {"\xe6\x97\xa5\xe6\x9c\xac", true},
+        {"q\"uote\\", true},
+        {"#1 /x", true},
+        {"a{b", false},
+        {"b}", false},
+        {"tab\there", false},
+        {"vt\vx", false},
+        {"ctl\x01", false},
+        {" lead", false},
+        {"trail ", false},
+        {"line\nbreak", false},
+    };
+    for (const auto& [name, bvh_writable] : names) {
+        INFO("name " << quote_token(name));
+        Motion m = walk;
+        m.frames.conservativeResize(5, Eigen::NoChange);
+        m.skeleton.joints[3].name = name;
+        for (const char* ext : {".glb", ".gltf"}) {
+            const std::string path = dir + "/names" + ext;
+            REQUIRE(save_gltf(m, path).ok());
+            const Motion back = load_or_fail(path);
+            REQUIRE(back.skeleton.joint_count() == m.skeleton.joint_count());
+            CHECK(back.skeleton.find(name).has_value());  // the importer may order joints its own way
+        }
+        const Status bvh = check_bvh_writable(m);
+        CHECK(bvh.ok() == bvh_writable);
+        if (!bvh.ok()) {
+            CHECK(bvh.error().message.find("joint name") == 0);
+            continue;
+        }
+        Result<Motion> back = parse_bvh(write_bvh(m), "names.bvh");
+        REQUIRE(back.ok());
+        CHECK(back->skeleton.joints[3].name == name);
+    }
+    // Bytes that are not UTF-8 (a Latin-1 BVH name) cannot be a JSON string: refused by name.
+    Motion latin = walk;
+    latin.skeleton.joints[3].name =
+        "H\xfc"
+        "fte";
+    const Status refused = save_gltf(latin, dir + "/latin.glb");
+    REQUIRE_FALSE(refused.ok());
+    CHECK(refused.error().to_string() ==
+          dir + "/latin.glb: error: cannot write this motion as glTF: joint name 'H\\xfcfte' is not UTF-8");
+    Motion nul = walk;
+    nul.skeleton.joints[3].name = std::string("nu\0l", 4);
+    CHECK(save_gltf(nul, dir + "/nul.glb").error().message ==
+          "cannot write this motion as glTF: joint name 'nu\\x00l' holds a NUL byte");
+    Motion unnamed = walk;
+    unnamed.skeleton.joints[3].name.clear();
+    CHECK(save_gltf(unnamed, dir + "/unnamed.glb").error().message ==
+          "cannot write this motion as glTF: joint 3 has no name");
 }

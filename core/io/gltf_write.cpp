@@ -12,6 +12,7 @@
 #include "core/fk.h"
 #include "core/io/atomic_file.h"
 #include "core/io/gltf.h"
+#include "core/io/text_scanner.h"
 
 namespace motex {
 
@@ -276,6 +277,53 @@ Result<tinygltf::Model> build_model(const Motion& motion) {
     return model;
 }
 
+// Whether `text` is well-formed UTF-8 (JSON strings must be; a Latin-1 BVH name is not):
+// no overlong forms, surrogates or code points past U+10FFFF.
+bool is_utf8(std::string_view text) {
+    size_t i = 0;
+    while (i < text.size()) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        size_t extra = 0;
+        unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+        if (c < 0x80) {
+            extra = 0;
+        } else if (c >= 0xC2 && c <= 0xDF) {
+            extra = 1;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            extra = 2;
+            if (c == 0xE0) low = 0xA0;
+            if (c == 0xED) high = 0x9F;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            extra = 3;
+            if (c == 0xF0) low = 0x90;
+            if (c == 0xF4) high = 0x8F;
+        } else {
+            return false;
+        }
+        if (text.size() - i <= extra) return false;
+        for (size_t k = 1; k <= extra; ++k) {
+            const unsigned char next = static_cast<unsigned char>(text[i + k]);
+            if (k == 1 ? (next < low || next > high) : (next < 0x80 || next > 0xBF)) return false;
+        }
+        i += extra + 1;
+    }
+    return true;
+}
+
+// A node's name is a JSON string the reader gives back as it is; an empty one it would
+// replace ("node_3"), JSON holds no bytes that are not UTF-8, and tinygltf ends a name at
+// a NUL.
+Status check_joint_names(const Skeleton& skeleton) {
+    for (int j = 0; j < skeleton.joint_count(); ++j) {
+        const std::string& name = skeleton.joints[j].name;
+        if (name.empty()) return engine_error("joint " + std::to_string(j) + " has no name");
+        if (!is_utf8(name)) return engine_error("joint name " + quote_token(name) + " is not UTF-8");
+        if (name.find('\0') != std::string::npos)
+            return engine_error("joint name " + quote_token(name) + " holds a NUL byte");
+    }
+    return Ok{};
+}
+
 // Percent-encodes a file name for use as a relative URI.
 std::string uri_encode(const std::string& name) {
     static const char* kHex = "0123456789ABCDEF";
@@ -310,6 +358,8 @@ Status save_gltf(const Motion& motion, const std::string& path) {
     if (!(motion.fps > 0.0) || !(motion.unit.metres_per_unit > 0.0))
         return make_error(path, "expected a positive fps and length unit");
 
+    if (Status names = check_joint_names(motion.skeleton); !names)
+        return make_error(path, "cannot write this motion as glTF: " + names.error().message);
     Result<tinygltf::Model> built = build_model(motion);
     if (!built) return built.error();
     tinygltf::Model& model = built.value();

@@ -141,7 +141,7 @@ std::optional<double> skate_ratio(const MotionMetrics& metrics) {
 Status synthesize_clip(const BatchOptions& options, const std::string& file, const std::string& output, ClipRow& row) {
     Result<Motion> clip = load_motion(file, LoadOptions{options.asf, options.fps, !options.keep_rest_frame});
     if (!clip) return clip.error();
-    print_warnings(*clip);
+    print_warnings(*clip, stdout);
     row.frames_in = clip->frame_count();
     SynthesisSettings settings = options.settings;
     if (options.seconds > 0.0) settings.frames = static_cast<int>(std::lround(options.seconds * clip->fps));

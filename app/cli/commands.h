@@ -2,6 +2,7 @@
 // motex-cli's commands. Each registers its subcommand and options on the CLI11 app and
 // returns the function that runs it once the arguments are parsed.
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -56,8 +57,9 @@ int default_channel_pixels(long channels);
 // Prints "FILE:LINE:COL: error: ..." to stderr and returns kExitBadInput.
 int report(const Error& error);
 
-// Prints a loaded clip's warnings to stderr, one a line ("FILE:LINE: warning: ...").
-void print_warnings(const Motion& motion);
+// Prints a loaded clip's warnings, one a line ("FILE:LINE: warning: ..."): to stderr, or to
+// stdout where stderr is kept for the errors (batch).
+void print_warnings(const Motion& motion, std::FILE* to = stderr);
 
 // The engine's errors name no file: one about the clips `files` names the clip ("input 2"
 // in its message picks the second), or all of them when it is about none in particular.

@@ -51,8 +51,8 @@ int default_channel_pixels(long channels) {
     return static_cast<int>(std::clamp(600L / std::max(1L, channels), 1L, 32L));
 }
 
-void print_warnings(const Motion& motion) {
-    for (const std::string& warning : motion.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
+void print_warnings(const Motion& motion, std::FILE* to) {
+    for (const std::string& warning : motion.warnings) std::fprintf(to, "%s\n", warning.c_str());
 }
 
 namespace {

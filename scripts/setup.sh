@@ -16,6 +16,7 @@ packages=(
   assimp-testmodels ccache fonts-dejavu-core
   clang-14 libclang-rt-14-dev clang-format
   parallel
+  bc time  # scripts/memory.sh: its arithmetic and /usr/bin/time -v
 )
 
 as_root() {

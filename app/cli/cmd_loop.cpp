@@ -28,11 +28,12 @@ Result<std::vector<int>> parse_boundaries(const std::string& text, int frame_cou
 int run_loop(const LoopOptions& options) {
     Result<Motion> motion = load_motion(options.input.file, options.input.load_options());
     if (!motion) return report(motion.error());
+    print_warnings(*motion);
     LoopParams params;
     params.overlap = options.overlap;
     params.seam.blend = options.blend;
     Result<std::vector<int>> boundaries = parse_boundaries(options.boundaries, motion->frame_count());
-    if (!boundaries) return report(boundaries.error());
+    if (!boundaries) return report(Error{options.input.file, 0, 0, "--boundaries: " + boundaries.error().message});
     params.boundaries = *boundaries;
     Result<Motion> loop = make_loop(*motion, options.strides, params);
     if (!loop) return report(Error{options.input.file, 0, 0, loop.error().message});

@@ -105,6 +105,35 @@ bool parse_int(std::string_view token, long long& out) {
     return true;
 }
 
+bool could_start_a_number(std::string_view token) {
+    size_t i = 0;
+    const auto sign = [&] {
+        if (i < token.size() && (token[i] == '-' || token[i] == '+')) ++i;
+    };
+    const auto digits = [&] {
+        while (i < token.size() && token[i] >= '0' && token[i] <= '9') ++i;
+    };
+    sign();
+    digits();
+    if (i < token.size() && token[i] == '.') ++i;
+    digits();
+    if (i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+        ++i;
+        sign();
+        digits();
+    }
+    return i == token.size();
+}
+
+std::string format_warning(const std::string& file, const std::string& message, int line, int column) {
+    std::string out = file.empty() ? std::string("<input>") : file;
+    if (line > 0) {
+        out += ':' + std::to_string(line);
+        if (column > 0) out += ':' + std::to_string(column);
+    }
+    return out + ": warning: " + message;
+}
+
 std::string quote_token(std::string_view token) {
     std::string out = "'";
     const size_t limit = 40;

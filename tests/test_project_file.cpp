@@ -8,6 +8,7 @@
 #include "app/model/editor.h"
 #include "app/model/project_file.h"
 #include "core/io/atomic_file.h"
+#include "core/synth/settings.h"
 #include "support.h"
 
 using namespace motex;
@@ -81,7 +82,7 @@ TEST_CASE("bad project files are errors that name the file and what was expected
         {project_with(", \"trim\": [50, 10]"), "expected clips[0].trim first <= last"},
         {project_with("", ", \"current\": 3"), "expected current (a clip index)"},
         {project_with("", ", \"synthesis\": {\"method\": \"magic\"}"),
-         "expected method pixel, patch, tile, pca or joint"},
+         "expected method " + range_text(*find_parameter("method"))},
         {project_with("", ", \"synthesis\": {\"overlap\": 0}"), "expected overlap between 1 and 2048"},
         {project_with(", \"marks\": [10, 600]"), "expected marks between 0 and 516, got 600"},
         {"{\"format\": \"motex-project\", \"version\": 1, \"clips\": [{\"path\": \"missing.bvh\"}]}", "missing.bvh"},

@@ -64,32 +64,6 @@ PixelParams params(std::uint64_t seed, Weighting weighting = Weighting::Correlat
     return p;
 }
 
-// The transition the figures below were measured with (the default is off).
-constexpr double kTransitionSeconds = 0.2;
-
-// Jerk of a 1200-frame walk grown from 07_05 with `transition` seconds, seed 1, against the
-// input's: mean and 99th percentile as ratios, and the share of seams above the input's p99.
-struct JerkFigures {
-    double mean_ratio = 0.0, p99_ratio = 0.0, seams_above = 0.0;
-};
-
-JerkFigures walk_jerk(Method method, double transition) {
-    SynthesisSettings settings;
-    settings.method = method;
-    settings.transition = transition;
-    const Result<SynthesisResult> result = synthesize({walk_motion()}, settings);
-    REQUIRE(result.ok());
-    const MotionMetrics in = compute_metrics(walk_motion());
-    MetricsOptions options;
-    options.inputs = {&walk_motion()};
-    options.seam_frames = result->output.seams;
-    const MotionMetrics out = compute_metrics(result->motion, options);
-    const auto above =
-        std::count_if(out.seams.begin(), out.seams.end(), [](const SeamJerk& s) { return s.ratio > 1.0; });
-    return {out.jerk.mean_m_s3 / in.jerk.mean_m_s3, out.jerk.p99_m_s3 / in.jerk.p99_m_s3,
-            out.seams.empty() ? 0.0 : static_cast<double>(above) / static_cast<double>(out.seams.size())};
-}
-
 }  // namespace
 
 TEST_CASE("pixel rejects bad input", "[synth][pixel]") {
@@ -341,8 +315,8 @@ TEST_CASE("pixel returns within 20 ms of a cancel", "[synth][pixel][cancel]") {
 }
 
 TEST_CASE("pixel's transitions smooth the jumps of its channels", "[synth][pixel][transition]") {
-    const JerkFigures off = walk_jerk(Method::Pixel, 0.0);
-    const JerkFigures on = walk_jerk(Method::Pixel, kTransitionSeconds);
+    const test::JerkFigures off = test::walk_jerk(walk_motion(), Method::Pixel, 0.0);
+    const test::JerkFigures on = test::walk_jerk(walk_motion(), Method::Pixel, test::kTransitionSeconds);
     WARN("pixel jerk / input: mean " << off.mean_ratio << " -> " << on.mean_ratio << ", p99 " << off.p99_ratio << " -> "
                                      << on.p99_ratio << ", seams above p99 " << off.seams_above << " -> "
                                      << on.seams_above);

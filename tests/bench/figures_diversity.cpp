@@ -17,16 +17,12 @@
 #include "core/io/motion_file.h"
 #include "core/synth/settings.h"
 #include "core/synth/synthesis.h"
+#include "real_walks.h"
 
 using namespace motex;
+using motex::bench::Clip;
 
 namespace {
-
-struct Clip {
-    const char* name;
-    const char* path;
-    const char* asf;
-};
 
 const Clip kClips[] = {
     {"cmu 07_05 bvh", "cmu-bvh/motion-viewer/07_05.bvh", ""},
@@ -72,8 +68,6 @@ std::vector<Method> table_methods(const Options& o) {
     return methods;
 }
 
-std::string mocap(const std::string& relative) { return std::string(MOTEX_MOCAP_DIR) + "/" + relative; }
-
 struct Spread {
     std::vector<double> values;
     double mean() const {
@@ -88,18 +82,6 @@ struct Spread {
         return values.empty() ? 0.0 : std::sqrt(s / double(values.size()));
     }
 };
-
-Motion load_or_exit(const Clip& clip) {
-    LoadOptions load;
-    load.drop_synthetic_rest_frame = true;
-    if (*clip.asf) load.asf = mocap(clip.asf);
-    Result<Motion> input = load_motion(mocap(clip.path), load);
-    if (!input) {
-        std::fprintf(stderr, "%s\n", input.error().to_string().c_str());
-        std::exit(1);
-    }
-    return std::move(input).value();
-}
 
 void measure(const Clip& clip, Method method, const Motion& input, int seeds) {
     std::vector<Motion> outputs;
@@ -174,7 +156,7 @@ int main(int argc, char** argv) {
     const std::vector<Method> methods = table_methods(o);
     for (const Clip& clip : kClips) {
         if (!o.clip.empty() && std::string(clip.name).find(o.clip) == std::string::npos) continue;
-        const Motion input = load_or_exit(clip);
+        const Motion input = bench::load_walk(clip);
         for (const Method method : methods) measure(clip, method, input, o.seeds);
         measure_still_pose(clip, input);
     }

@@ -15,16 +15,12 @@
 #include "core/analysis/metrics.h"
 #include "core/io/motion_file.h"
 #include "core/synth/synthesis.h"
+#include "real_walks.h"
 
 using namespace motex;
+using motex::bench::Clip;
 
 namespace {
-
-struct Clip {
-    const char* name;
-    const char* path;
-    const char* asf;
-};
 
 // 07_05 is the walk the tests tune on; the others are held out.
 const Clip kClips[] = {
@@ -55,8 +51,6 @@ struct Worst {  // over the seeds of one clip, method and cleanup
     double ms = 0;
     int failures = 0;
 };
-
-std::string mocap(const std::string& relative) { return std::string(MOTEX_MOCAP_DIR) + "/" + relative; }
 
 std::vector<Method> parse_methods(const std::string& list) {
     std::vector<Method> methods;
@@ -142,15 +136,8 @@ void print_row(const Clip& clip, Method method, bool cleanup, const Worst& w, in
 }
 
 void measure_clip(const Clip& clip, const Options& o) {
-    LoadOptions load;
-    load.drop_synthetic_rest_frame = true;
-    if (*clip.asf) load.asf = mocap(clip.asf);
-    Result<Motion> input = load_motion(mocap(clip.path), load);
-    if (!input) {
-        std::fprintf(stderr, "%s\n", input.error().to_string().c_str());
-        std::exit(1);
-    }
-    const MotionMetrics in = compute_metrics(*input);
+    const Motion input = bench::load_walk(clip);
+    const MotionMetrics in = compute_metrics(input);
     for (Method method : o.methods) {
         Worst plain, cleaned;
         for (int seed = 1; seed <= o.seeds; ++seed) {
@@ -159,10 +146,10 @@ void measure_clip(const Clip& clip, const Options& o) {
             settings.frames = o.frames;
             settings.seed = static_cast<std::uint64_t>(seed);
             double ms = 0;
-            Result<SynthesisResult> before = timed_synthesis(*input, settings, ms);
+            Result<SynthesisResult> before = timed_synthesis(input, settings, ms);
             settings.cleanup = true;
             double cleanup_ms = 0;
-            Result<SynthesisResult> after = timed_synthesis(*input, settings, cleanup_ms);
+            Result<SynthesisResult> after = timed_synthesis(input, settings, cleanup_ms);
             if (!before || !after) {
                 std::fprintf(stderr, "%s %s seed %d: %s\n", clip.name, method_name(method), seed,
                              (!before ? before.error() : after.error()).to_string().c_str());
@@ -170,7 +157,7 @@ void measure_clip(const Clip& clip, const Options& o) {
                 ++cleaned.failures;
                 continue;
             }
-            const MotionMetrics b = output_metrics(*input, *before), a = output_metrics(*input, *after);
+            const MotionMetrics b = output_metrics(input, *before), a = output_metrics(input, *after);
             account(plain, in, b);
             account(cleaned, in, a);
             cleaned.cleanup_mean = std::max(cleaned.cleanup_mean, a.jerk.mean_m_s3 / b.jerk.mean_m_s3);

@@ -152,7 +152,7 @@ void measure_clip(const Clip& clip, const Options& o) {
             Result<SynthesisResult> after = timed_synthesis(input, settings, cleanup_ms);
             if (!before || !after) {
                 std::fprintf(stderr, "%s %s seed %d: %s\n", clip.name, method_name(method), seed,
-                             (!before ? before.error() : after.error()).to_string().c_str());
+                             (!before ? before.error() : after.error()).message.c_str());
                 ++plain.failures;
                 ++cleaned.failures;
                 continue;

@@ -46,8 +46,7 @@ const ExpectedHash kExpected[] = {
     {Method::Patch, 0x18461bb8ca1e8fa2ull},      {Method::Tile, 0xf7d0a9170876a84bull},
     {Method::Pca, 0x522e7ac325be9aa8ull},        {Method::Pixel, 0x4cc56b81b62a5686ull, 0.0},
     {Method::Joint, 0x402835b6d5f3f692ull, 0.0}, {Method::Pixel, 0x2b47d180779c8df7ull, 0.2},
-    {Method::Joint, 0x8f4ac86ef438806full, 0.2},
-    {Method::Multiscale, 0x887f5dbd5e581379ull},
+    {Method::Joint, 0x8f4ac86ef438806full, 0.2}, {Method::Multiscale, 0x887f5dbd5e581379ull},
 };
 
 }  // namespace

@@ -372,7 +372,8 @@ private:
     // (a band of a few 1e-5 at the threshold, usually empty) needs the definition's doubles,
     // and then the best's too.
     void unit_picks(int u, std::pair<int, int> banned, std::vector<int>& picks) {
-        const auto [ban_begin, ban_end] = banned;
+        // Not a structured binding: clang 14's lambdas cannot capture one.
+        const int ban_begin = banned.first, ban_end = banned.second;
         const auto allowed = [&](int k) { return k < ban_begin || k >= ban_end; };
         const double* lower = m_lower.col(u).data();
         const int candidates = m_candidates.count();

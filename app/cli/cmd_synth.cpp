@@ -1,4 +1,4 @@
-// `motex-cli synth`: grow a new walk from one or several clips with one of the five methods.
+// `motex-cli synth`: grow a new walk from one or several clips with any of the methods.
 #include <fmt/format.h>
 
 #include <chrono>

@@ -1,5 +1,5 @@
 #pragma once
-// The synthesis facade: one settings struct for all five methods (DESIGN.md "Methods"), so
+// The synthesis facade: one settings struct for every method (DESIGN.md "Methods"), so
 // the app can rebuild and re-run it on every change and the CLI can fill it from flags.
 #include <cstdint>
 #include <map>
